@@ -1,0 +1,100 @@
+cmake_minimum_required(VERSION 3.16)
+project(ctopprm VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(CTOPPRM_BUILD_TESTS "Build the gtest suite" ON)
+option(CTOPPRM_BUILD_CLI "Build the ctopprm command line" ON)
+option(CTOPPRM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(CTOPPRM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(CTopPRMDependencies)
+find_package(yaml-cpp REQUIRED)
+find_package(assimp REQUIRED)
+if(CTOPPRM_BUILD_CLI)
+  find_package(nlohmann_json 3 REQUIRED)
+  find_package(CLI11 REQUIRED)
+endif()
+include(GNUInstallDirs)
+
+set(warnings -Wall -Wextra -Wpedantic -Wshadow)
+
+# The planners: OMPL, Boost.Graph and Eigen only.
+add_library(ctopprm
+  src/CTopPRMSettings.cpp
+  src/PlannerDataProperties.cpp
+  src/PlannerRegistry.cpp)
+add_library(ctopprm::ctopprm ALIAS ctopprm)
+target_include_directories(ctopprm
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(ctopprm PUBLIC ompl::ompl Eigen3::Eigen PRIVATE Boost::graph)
+target_compile_options(ctopprm PRIVATE ${warnings})
+set_target_properties(ctopprm PROPERTIES EXPORT_NAME ctopprm POSITION_INDEPENDENT_CODE ON)
+
+# Scenes, the FCL collision model and path labelling.
+add_library(ctopprm_scene
+  src/scene/Scene.cpp
+  src/scene/SceneError.cpp
+  src/scene/SceneLoader.cpp
+  src/scene/WallDecomposition.cpp
+  src/scene/MeshLoader.cpp
+  src/scene/CollisionWorld.cpp
+  src/scene/SceneValidityChecker.cpp
+  src/scene/SweptSphereMotionValidator.cpp
+  src/scene/ResolutionMotionValidator.cpp
+  src/scene/GateLabeller.cpp
+  src/scene/SceneSetup.cpp)
+add_library(ctopprm::scene ALIAS ctopprm_scene)
+target_include_directories(ctopprm_scene
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(ctopprm_scene PUBLIC ctopprm fcl PRIVATE yaml-cpp assimp::assimp)
+target_compile_options(ctopprm_scene PRIVATE ${warnings})
+set_target_properties(ctopprm_scene PROPERTIES EXPORT_NAME scene POSITION_INDEPENDENT_CODE ON)
+
+if(CTOPPRM_BUILD_CLI)
+  add_library(ctopprm_cli_core STATIC
+    src/cli/PlanCommand.cpp
+    src/cli/CheckCommand.cpp
+    src/cli/SvgWriter.cpp
+    src/cli/JsonWriter.cpp
+    src/cli/AtomicFile.cpp)
+  target_include_directories(ctopprm_cli_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_link_libraries(ctopprm_cli_core PUBLIC ctopprm_scene nlohmann_json::nlohmann_json CLI11::CLI11)
+  target_compile_options(ctopprm_cli_core PRIVATE ${warnings})
+  add_executable(ctopprm_cli src/cli/main.cpp)
+  target_link_libraries(ctopprm_cli PRIVATE ctopprm_cli_core)
+  set_target_properties(ctopprm_cli PROPERTIES OUTPUT_NAME ctopprm)
+  install(TARGETS ctopprm_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
+
+install(TARGETS ctopprm ctopprm_scene EXPORT ctopprmTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/ctopprm DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES cmake/CTopPRMDependencies.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ctopprm)
+install(EXPORT ctopprmTargets NAMESPACE ctopprm:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ctopprm)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/ctopprmConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/ctopprmConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ctopprm)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/ctopprmConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ctopprmConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/ctopprmConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ctopprm)
+
+if(CTOPPRM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(test)
+endif()

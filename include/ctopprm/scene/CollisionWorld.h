@@ -1,0 +1,48 @@
+#pragma once
+
+/// \file
+/// The scene's obstacles as an FCL broad-phase world, queried with spheres
+/// and capsules (a sphere swept along a segment).
+
+#include <ctopprm/scene/Scene.h>
+
+#include <Eigen/Core>
+
+#include <memory>
+#include <vector>
+
+namespace fcl
+{
+    template <typename S> class CollisionObject;
+    template <typename S> class BroadPhaseCollisionManager;
+} // namespace fcl
+
+namespace ctopprm::scene
+{
+    class CollisionWorld
+    {
+    public:
+        /// Builds FCL objects for every obstacle; every Obstacle alternative is supported.
+        explicit CollisionWorld(const std::vector<Obstacle> &obstacles);
+        ~CollisionWorld();
+        CollisionWorld(const CollisionWorld &) = delete;
+        CollisionWorld &operator=(const CollisionWorld &) = delete;
+
+        /// True when a sphere of \p radius at \p center touches no obstacle.
+        bool sphereFree(const Eigen::Vector3d &center, double radius) const;
+
+        /// True when a sphere of \p radius moving from \p a to \p b touches no
+        /// obstacle: one query of the swept volume, a capsule.
+        bool capsuleFree(const Eigen::Vector3d &a, const Eigen::Vector3d &b, double radius) const;
+
+        /// Distance from \p point to the nearest obstacle, 0 inside one,
+        /// +infinity in an empty world.
+        double distance(const Eigen::Vector3d &point) const;
+
+        std::size_t obstacleCount() const { return objects_.size(); }
+
+    private:
+        std::vector<std::unique_ptr<fcl::CollisionObject<double>>> objects_;
+        std::unique_ptr<fcl::BroadPhaseCollisionManager<double>> manager_;
+    };
+} // namespace ctopprm::scene

@@ -1,0 +1,46 @@
+#pragma once
+
+/// \file
+/// Turns a scene and one of its queries into an OMPL problem: an R^2 or R^3
+/// space with the scene's bounds, the FCL validity checker and a motion
+/// validator, start, goal and a path-length objective.
+
+#include <ctopprm/scene/CollisionWorld.h>
+#include <ctopprm/scene/RobotPosition.h>
+#include <ctopprm/scene/Scene.h>
+
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/geometric/SimpleSetup.h>
+
+#include <memory>
+
+namespace ctopprm::scene
+{
+    /// A scene's planning space, with the collision world behind it.
+    struct SceneSpace
+    {
+        std::shared_ptr<const CollisionWorld> world;
+        RobotPosition position;
+        ompl::base::SpaceInformationPtr si;
+    };
+
+    /// Builds the space of \p scene with the given motion validator. The
+    /// space's validity-checking resolution is set to the scene's resolution
+    /// in metres, so OMPL's own discrete checks and CTopPRM's derived UVD
+    /// resolution use the paper's Delta d.
+    SceneSpace makeSceneSpace(const Scene &scene, MotionCheck motionCheck);
+
+    /// Throws SceneError naming the query field when \p query's start or goal
+    /// is closer to an obstacle than the robot radius. \p query must be one of \p scene's.
+    void checkQuery(const Scene &scene, const Query &query, const CollisionWorld &world);
+
+    /// checkQuery() for every query of \p scene.
+    void checkQueries(const Scene &scene, const CollisionWorld &world);
+
+    /// A SimpleSetup for \p query (one of \p scene's queries): start, goal and a path-length objective.
+    /// Throws SceneError when the query's start or goal is in collision.
+    ompl::geometric::SimpleSetupPtr makeSimpleSetup(const Scene &scene, const Query &query, MotionCheck motionCheck);
+
+    /// makeSimpleSetup() with the scene's own motion validator.
+    ompl::geometric::SimpleSetupPtr makeSimpleSetup(const Scene &scene, const Query &query);
+} // namespace ctopprm::scene

@@ -1,0 +1,30 @@
+#pragma once
+
+#include <ctopprm/scene/CollisionWorld.h>
+#include <ctopprm/scene/RobotPosition.h>
+
+#include <ompl/base/StateValidityChecker.h>
+
+#include <memory>
+
+namespace ctopprm::scene
+{
+    /// Valid means inside the space's bounds and at least the robot radius
+    /// away from every obstacle of the world.
+    class SceneValidityChecker : public ompl::base::StateValidityChecker
+    {
+    public:
+        SceneValidityChecker(const ompl::base::SpaceInformationPtr &si, std::shared_ptr<const CollisionWorld> world,
+                             double robotRadius, RobotPosition position);
+
+        bool isValid(const ompl::base::State *state) const override;
+
+        /// Distance from the robot's surface to the nearest obstacle (negative when it overlaps one).
+        double clearance(const ompl::base::State *state) const override;
+
+    private:
+        std::shared_ptr<const CollisionWorld> world_;
+        double robotRadius_;
+        RobotPosition position_;
+    };
+} // namespace ctopprm::scene

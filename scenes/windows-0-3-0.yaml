@@ -1,0 +1,25 @@
+# The paper's windows map 0-3-0 (Novosad et al., RA-L 2023), rebuilt from the
+# geometry of the authors' meshes: walls 1.5 m thick spanning the whole volume,
+# windows as rectangular holes. Gates A, B, C are the windows of the first,
+# second and third wall, numbered by increasing x.
+name: windows-0-3-0
+space: planar
+plane_height: 3.5
+bounds: {min: [-11.13, -15.6, 0.04], max: [15.91, 11.11, 8.12]}
+robot_radius: 0.25
+resolution: 0.1
+expected_classes: 3
+settings: {samples: 500, neighbours: 13, ellipse_ratio: 3.0, min_clusters: 5, max_clusters: 9, kappa_p: 2.2, kappa_s: 1.35}
+obstacles:
+  - {type: box, min: [-11.13, -15.6, 0.04], max: [15.91, 11.11, 0.114]}  # ground
+  - type: wall
+    axis: y
+    thickness: [-3.17, -1.66]
+    x: [-11.13, 15.91]
+    z: [0.04, 8.12]
+    holes:
+      - {gate: B1, x: [-7.85, -4.89], z: [2.32, 5.28]}
+      - {gate: B2, x: [1.57, 4.09], z: [2.56, 5.06]}
+      - {gate: B3, x: [10.21, 12.41], z: [2.7, 4.92]}
+queries:
+  - {name: default, start: [-8, -8], goal: [8, 3]}

@@ -1,0 +1,38 @@
+# The paper's windows map 1s-2-1s (Novosad et al., RA-L 2023), rebuilt from the
+# geometry of the authors' meshes: walls 1.5 m thick spanning the whole volume,
+# windows as rectangular holes. Gates A, B, C are the windows of the first,
+# second and third wall, numbered by increasing x.
+name: windows-1s-2-1s
+space: planar
+plane_height: 3.5
+bounds: {min: [-11.13, -15.6, 0.04], max: [15.91, 11.11, 8.12]}
+robot_radius: 0.3
+resolution: 0.1
+expected_classes: 2
+settings: {samples: 500, neighbours: 13, ellipse_ratio: 3.0, min_clusters: 4, max_clusters: 9, kappa_p: 1.8, kappa_s: 1.75}
+obstacles:
+  - {type: box, min: [-11.13, -15.6, 0.04], max: [15.91, 11.11, 0.114]}  # ground
+  - type: wall
+    axis: y
+    thickness: [-10, -8.5]
+    x: [-11.13, 15.91]
+    z: [0.04, 8.12]
+    holes:
+      - {gate: A1, x: [-7.85, -4.89], z: [2.32, 5.28]}
+  - type: wall
+    axis: y
+    thickness: [-3.34, -1.84]
+    x: [-11, 16.04]
+    z: [0.04, 8.12]
+    holes:
+      - {gate: B1, x: [-7.5, -5.3], z: [2.7, 4.92]}
+      - {gate: B2, x: [9.8, 12.76], z: [2.32, 5.28]}
+  - type: wall
+    axis: y
+    thickness: [3.48, 4.99]
+    x: [-11.13, 15.91]
+    z: [0.04, 8.12]
+    holes:
+      - {gate: C1, x: [-7.85, -4.89], z: [2.32, 5.28]}
+queries:
+  - {name: default, start: [-4, -15], goal: [8, 9]}

@@ -1,0 +1,137 @@
+#include "cli/PlanCommand.h"
+
+#include "cli/AtomicFile.h"
+#include "cli/JsonWriter.h"
+#include "cli/SvgWriter.h"
+
+#include <ctopprm/PlannerDataProperties.h>
+#include <ctopprm/PlannerRegistry.h>
+#include <ctopprm/scene/GateLabeller.h>
+#include <ctopprm/scene/SceneLoader.h>
+#include <ctopprm/scene/SceneSetup.h>
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <iomanip>
+#include <stdexcept>
+
+namespace ctopprm::cli
+{
+    namespace
+    {
+        void applyParameters(ompl::base::Planner &planner, const scene::Query &query,
+                             const std::vector<std::string> &overrides)
+        {
+            auto &params = planner.params();
+            // The scene's settings are CTopPRM's; another planner takes those it shares.
+            for (const auto &name : query.explicitSettings)
+                if (params.hasParam(name))
+                    params.setParam(name, getSetting(query.settings, name));
+            for (const auto &item : overrides)
+            {
+                const auto eq = item.find('=');
+                if (eq == std::string::npos || eq == 0)
+                    throw std::invalid_argument("--set: expected NAME=VALUE, got '" + item + "'");
+                const auto name = item.substr(0, eq);
+                if (!params.hasParam(name))
+                    throw std::invalid_argument("--set: planner " + planner.getName() + " has no parameter '" + name +
+                                                "'");
+                if (!params.setParam(name, item.substr(eq + 1)))
+                    throw std::invalid_argument("--set: planner " + planner.getName() + " rejected " + item);
+            }
+        }
+
+        PlannedPath describe(const ompl::geometric::PathGeometric &path, const scene::Scene &scene,
+                             const scene::RobotPosition &position)
+        {
+            PlannedPath p;
+            p.length = path.length();
+            p.label = scene::gateLabel(path, position, scene.gates);
+            const unsigned int dim = scene.dimension();
+            for (std::size_t i = 0; i < path.getStateCount(); ++i)
+            {
+                const auto *s = path.getState(static_cast<unsigned int>(i));
+                p.points.push_back(position(s));
+                std::vector<double> values;
+                path.getSpaceInformation()->getStateSpace()->copyToReals(values, s);
+                values.resize(dim);
+                p.states.push_back(std::move(values));
+            }
+            return p;
+        }
+
+        SvgOverlay roadmapOverlay(const ompl::base::PlannerData &data, const scene::RobotPosition &position)
+        {
+            SvgOverlay overlay;
+            for (unsigned int i = 0; i < data.numVertices(); ++i)
+            {
+                const auto &v = data.getVertex(i);
+                overlay.vertices.push_back({position(v.getState()), v.getTag()});
+            }
+            for (unsigned int i = 0; i < data.numVertices(); ++i)
+            {
+                std::vector<unsigned int> out;
+                data.getEdges(i, out);
+                for (unsigned int j : out)
+                    if (i < j || !data.edgeExists(j, i))
+                        overlay.edges.emplace_back(i, j);
+            }
+            overlay.centroids = parseIndexList(data.properties, property::centroidVertices);
+            const auto clusterEdges = parseIndexList(data.properties, property::clusterGraphEdges);
+            for (std::size_t i = 0; i + 1 < clusterEdges.size(); i += 2)
+                overlay.clusterEdges.emplace_back(clusterEdges[i], clusterEdges[i + 1]);
+            return overlay;
+        }
+    } // namespace
+
+    int runPlan(const PlanOptions &options, std::ostream &out)
+    {
+        if (!(options.timeLimit > 0.0))
+            throw std::invalid_argument("--time-limit: must be positive, got " + std::to_string(options.timeLimit));
+        const scene::Scene scene = scene::loadScene(options.scenePath);
+        const scene::Query &query = options.query.empty() ? scene.defaultQuery() : scene.query(options.query);
+        // The first RNG of the process takes this seed; CTopPRM also gets it as its own.
+        ompl::RNG::setSeed(options.seed);
+        auto setup = scene::makeSimpleSetup(scene, query, options.motionCheck.value_or(scene.motionCheck));
+        auto planner = makePlanner(options.planner, setup->getSpaceInformation());
+        if (planner->params().hasParam("seed"))
+            planner->params().setParam("seed", std::to_string(options.seed));
+        applyParameters(*planner, query, options.overrides);
+        setup->setPlanner(planner);
+        setup->setup();
+
+        const auto status = setup->solve(options.timeLimit);
+        PlanResult result;
+        result.planner = planner->getName();
+        result.status = status.asString();
+        result.solved = status == ompl::base::PlannerStatus::EXACT_SOLUTION;
+        result.planningTime = setup->getLastPlanComputationTime();
+        const scene::RobotPosition position{scene.dimension(), scene.planeHeight};
+        if (result.solved)
+            for (const auto &solution : setup->getProblemDefinition()->getSolutions())
+                if (!solution.approximate_)
+                    result.paths.push_back(describe(
+                        *std::static_pointer_cast<ompl::geometric::PathGeometric>(solution.path_), scene, position));
+        ompl::base::PlannerData data(setup->getSpaceInformation());
+        planner->getPlannerData(data);
+        for (const auto &[name, value] : data.properties)
+            result.properties.emplace_back(name, value);
+
+        out << "scene " << scene.name << ", query " << query.name << ", planner " << result.planner << ": "
+            << result.status << " in " << std::fixed << std::setprecision(1) << 1000.0 * result.planningTime << " ms, "
+            << result.paths.size() << " path" << (result.paths.size() == 1 ? "" : "s") << "\n";
+        for (std::size_t i = 0; i < result.paths.size(); ++i)
+            out << "  path " << i + 1 << ": length " << std::setprecision(3) << result.paths[i].length << " m, gates "
+                << scene::labelText(result.paths[i].label) << "\n";
+
+        if (!options.jsonPath.empty())
+            writeFileAtomically(options.jsonPath, planResultJson(scene, query, options, result));
+        if (!options.svgPath.empty())
+        {
+            const SvgOverlay overlay = options.drawClusters ? roadmapOverlay(data, position) : SvgOverlay{};
+            writeFileAtomically(options.svgPath, renderSvg(scene, query, result.paths, overlay));
+        }
+        return result.solved ? 0 : 1;
+    }
+} // namespace ctopprm::cli

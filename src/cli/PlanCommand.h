@@ -1,0 +1,49 @@
+#pragma once
+
+#include <ctopprm/scene/Scene.h>
+
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace ctopprm::cli
+{
+    struct PlanOptions
+    {
+        std::string scenePath;
+        std::string query; ///< empty: the scene's first query
+        std::string planner{"CTopPRM"};
+        unsigned int seed{1};
+        double timeLimit{10.0}; ///< seconds
+        std::string jsonPath;   ///< empty: none
+        std::string svgPath;    ///< empty: none
+        bool drawClusters{false};
+        std::optional<scene::MotionCheck> motionCheck; ///< empty: the scene's
+        std::vector<std::string> overrides;            ///< "name=value" planner parameters
+    };
+
+    /// One returned path, as the command line reports it.
+    struct PlannedPath
+    {
+        double length{};
+        std::vector<std::string> label;
+        std::vector<std::vector<double>> states;
+        std::vector<Eigen::Vector3d> points; ///< the robot's centre in the scene
+    };
+
+    struct PlanResult
+    {
+        std::string planner;
+        std::string status;
+        bool solved{false};
+        double planningTime{}; ///< seconds
+        std::vector<PlannedPath> paths;
+        std::vector<std::pair<std::string, std::string>> properties; ///< the planner's own figures
+    };
+
+    /// Plans, prints a report to \p out, writes the requested files. Returns
+    /// 0 when a path was found, 1 when none was. Throws scene::SceneError or
+    /// std::invalid_argument for bad input, before any file is written.
+    int runPlan(const PlanOptions &options, std::ostream &out);
+} // namespace ctopprm::cli
