@@ -31,7 +31,19 @@ set(warnings -Wall -Wextra -Wpedantic -Wshadow)
 
 # The planners: OMPL, Boost.Graph and Eigen only.
 add_library(ctopprm
+  src/CTopPRM.cpp
   src/CTopPRMSettings.cpp
+  src/SeededSampler.cpp
+  src/Roadmap.cpp
+  src/Clustering.cpp
+  src/CentroidSelection.cpp
+  src/ConnectionPaths.cpp
+  src/ClusterGraph.cpp
+  src/PathSearch.cpp
+  src/PathSampling.cpp
+  src/PathShortening.cpp
+  src/Deformation.cpp
+  src/PathFiltering.cpp
   src/PlannerDataProperties.cpp
   src/PlannerRegistry.cpp)
 add_library(ctopprm::ctopprm ALIAS ctopprm)

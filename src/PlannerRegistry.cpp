@@ -1,5 +1,7 @@
 #include <ctopprm/PlannerRegistry.h>
 
+#include <ctopprm/CTopPRM.h>
+
 #include <ompl/geometric/planners/prm/LazyPRM.h>
 #include <ompl/geometric/planners/prm/LazyPRMstar.h>
 #include <ompl/geometric/planners/prm/PRM.h>
@@ -24,6 +26,7 @@ namespace ctopprm
         const std::vector<std::pair<std::string, Factory>> &registry()
         {
             static const std::vector<std::pair<std::string, Factory>> planners{
+                {"CTopPRM", factory<CTopPRM>()},
                 {"PRM", factory<ompl::geometric::PRM>()},
                 {"LazyPRM", factory<ompl::geometric::LazyPRM>()},
                 {"PRMstar", factory<ompl::geometric::PRMstar>()},

@@ -1,0 +1,43 @@
+#pragma once
+
+#include "Clustering.h"
+
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/geometric/PathGeometric.h>
+
+#include <map>
+#include <memory>
+#include <vector>
+
+namespace ctopprm
+{
+    /// The paths of cluster connections (centroid ... u, v ... centroid),
+    /// shortened once and remembered by their roadmap vertices, and the UVD
+    /// answers between them. A clustering pass that leaves a pair of clusters
+    /// alone leaves its P_min and P_max unchanged, so nothing is checked twice.
+    class ConnectionPaths
+    {
+    public:
+        ConnectionPaths(const Roadmap &roadmap, double resolution);
+
+        /// The shortened path of \p bridge under \p clustering.
+        std::shared_ptr<const ompl::geometric::PathGeometric> path(const Clustering &clustering,
+                                                                   const ClusterBridge &bridge,
+                                                                   const ompl::base::PlannerTerminationCondition &ptc);
+
+        /// Whether P_min and P_max of \p connection are UVD-deformable into each
+        /// other. Meaningless once \p ptc has fired.
+        bool deformable(const Clustering &clustering, const Connection &connection,
+                        const ompl::base::PlannerTerminationCondition &ptc);
+
+        /// UVD checks run so far (cache hits not counted).
+        std::size_t checks() const { return checks_; }
+
+    private:
+        const Roadmap &roadmap_;
+        double resolution_;
+        std::map<std::vector<Vertex>, std::shared_ptr<const ompl::geometric::PathGeometric>> paths_;
+        std::map<std::pair<std::vector<Vertex>, std::vector<Vertex>>, bool> deformable_;
+        std::size_t checks_{0};
+    };
+} // namespace ctopprm

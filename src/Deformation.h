@@ -1,0 +1,25 @@
+#pragma once
+
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/geometric/PathGeometric.h>
+
+namespace ctopprm
+{
+    /// Uniform visibility deformation (Zhou et al., RAPTOR, T-RO 2021; used
+    /// by CTopPRM): two paths with common ends are in one class when, for
+    /// every arc-length fraction s, the straight motion from a(s) to b(s) is
+    /// free. Both paths are sampled at n = ceil(max(|a|, |b|) / resolution) + 1
+    /// fractions; the motions are tested coarse to fine through
+    /// si->checkMotion (so a user's motion validator decides) and the test
+    /// stops at the first blocked one.
+    ///
+    /// Returns true when deformable. When \p ptc fires the answer is
+    /// unfinished and the caller must discard it.
+    bool uvdDeformable(const ompl::geometric::PathGeometric &a, const ompl::geometric::PathGeometric &b,
+                       double resolution, const ompl::base::PlannerTerminationCondition &ptc);
+
+    /// The order in which uvdDeformable() tests the fractions 0..n-1: every
+    /// 2^k-th index for decreasing k, each index once, so a blocked region is
+    /// met after a few tests whatever its place along the paths.
+    std::vector<std::size_t> coarseToFineOrder(std::size_t n);
+} // namespace ctopprm

@@ -1,0 +1,35 @@
+#pragma once
+
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/geometric/PathGeometric.h>
+
+#include <vector>
+
+namespace ctopprm
+{
+    /// States owned together and freed together.
+    class StateList
+    {
+    public:
+        explicit StateList(ompl::base::SpaceInformationPtr si) : si_(std::move(si)) {}
+        ~StateList();
+        StateList(const StateList &) = delete;
+        StateList &operator=(const StateList &) = delete;
+
+        ompl::base::State *add();
+        const ompl::base::State *operator[](std::size_t i) const { return states_[i]; }
+        std::size_t size() const { return states_.size(); }
+
+    private:
+        ompl::base::SpaceInformationPtr si_;
+        std::vector<ompl::base::State *> states_;
+    };
+
+    /// \p count states at evenly spaced arc-length fractions 0, 1/(count-1), ..., 1
+    /// of \p path (the paper's UVD parametrisation). \p count >= 2.
+    void sampleByArcLength(const ompl::geometric::PathGeometric &path, std::size_t count, StateList &out);
+
+    /// \p path with every segment split into pieces no longer than \p spacing;
+    /// the original vertices are kept, so each piece lies on a checked motion.
+    ompl::geometric::PathGeometric densify(const ompl::geometric::PathGeometric &path, double spacing);
+} // namespace ctopprm

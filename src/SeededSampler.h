@@ -1,0 +1,44 @@
+#pragma once
+
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/StateSampler.h>
+#include <ompl/util/ProlateHyperspheroid.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <memory>
+
+namespace ctopprm
+{
+    /// Uniform and informed (prolate hyperspheroid) sampling from a random
+    /// generator the planner owns and seeds. OMPL's own samplers draw their
+    /// seeds from a process-wide sequence, so two solves in one process would
+    /// differ; this one repeats bit for bit for the same seed. It knows
+    /// R^n, SO(2), SO(3) and compounds of them (SE(2), SE(3)); any other space
+    /// falls back to the space's sampler, which is not repeatable.
+    class SeededSampler
+    {
+    public:
+        SeededSampler(const ompl::base::SpaceInformationPtr &si, unsigned int seed);
+
+        /// False when the space falls back to OMPL's sampler.
+        bool repeatable() const { return repeatable_; }
+
+        /// Restricts samples to the informed set of paths from \p start to
+        /// \p goal no longer than \p maxLength (an ellipsoid with foci start and
+        /// goal). Only for R^n spaces; returns false and stays uniform otherwise.
+        bool setInformed(const ompl::base::State *start, const ompl::base::State *goal, double maxLength);
+
+        /// Draws a state into \p out; false when an informed draw fell outside
+        /// the bounds (the caller counts it as a failed attempt).
+        bool sample(ompl::base::State *out);
+
+    private:
+        void sampleUniform(const ompl::base::StateSpace *space, ompl::base::State *out);
+
+        ompl::base::SpaceInformationPtr si_;
+        ompl::RNG rng_;
+        bool repeatable_;
+        ompl::base::StateSamplerPtr fallback_;
+        std::shared_ptr<ompl::ProlateHyperspheroid> ellipsoid_;
+    };
+} // namespace ctopprm
