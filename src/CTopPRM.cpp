@@ -129,7 +129,7 @@ namespace ctopprm
         // Everything CTopPRM builds belongs to one query (the roadmap is
         // sampled for it), so this frees as much as clear(). OMPL's own
         // Planner::clearQuery() would call clear(), hence no call to it.
-        pis_.clear();
+        pis_.restart();
         release();
     }
 

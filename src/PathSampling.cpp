@@ -62,7 +62,8 @@ namespace ctopprm
             for (unsigned int j = 1; j < pieces; ++j)
             {
                 si->getStateSpace()->interpolate(a, b, static_cast<double>(j) / pieces, between);
-                dense.append(between);
+                if (si->isValid(between))
+                    dense.append(between);
             }
             dense.append(b);
         }

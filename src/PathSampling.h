@@ -31,5 +31,8 @@ namespace ctopprm
 
     /// \p path with every segment split into pieces no longer than \p spacing;
     /// the original vertices are kept, so each piece lies on a checked motion.
+    /// An interior point that is not a valid state is left out: a discrete
+    /// motion validator may pass a motion that grazes an obstacle between
+    /// its checks.
     ompl::geometric::PathGeometric densify(const ompl::geometric::PathGeometric &path, double spacing);
 } // namespace ctopprm

@@ -21,8 +21,7 @@ namespace ctopprm
             result.append(at(0));
             while (anchor + 1 < m)
             {
-                // at(anchor + 1) is always reachable: both lie on one checked motion.
-                std::size_t reach = anchor + 1;
+                std::size_t reach = anchor;
                 while (reach + 1 < m && !ptc && si->checkMotion(at(anchor), at(reach + 1)))
                     ++reach;
                 if (ptc)
@@ -32,6 +31,11 @@ namespace ctopprm
                         result.append(at(i));
                     return result;
                 }
+                // Nothing reachable happens only where a discrete motion
+                // validator passed a motion that it rejects piecewise; the
+                // pass then keeps the path it was given.
+                if (reach == anchor)
+                    return path;
                 result.append(at(reach));
                 anchor = reach;
             }

@@ -11,7 +11,8 @@ namespace ctopprm
     /// next point is free (si->checkMotion), and makes the last point it could
     /// reach the new anchor. Every motion from the anchor to the points it
     /// passes was checked, so the original is swept onto the result through
-    /// free space. The result is never longer than \p path.
+    /// free space. Every motion of the result passed si->checkMotion. The
+    /// result is never longer than \p path.
     ///
     /// Unlike the authors' code it needs no distance field and never adds a
     /// point whose motions were not checked. When \p ptc fires it returns the

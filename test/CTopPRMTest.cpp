@@ -1,0 +1,278 @@
+#include <ctopprm/CTopPRM.h>
+#include <ctopprm/PlannerDataProperties.h>
+
+#include "Deformation.h"
+#include "TestWorlds.h"
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/goals/GoalRegion.h>
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/util/Time.h>
+
+#include <gtest/gtest.h>
+
+using namespace ctopprm;
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace
+{
+    //  y
+    //  6 +------------------------------+
+    //    |                              |
+    //  4 |        +-------------+       |   one block between start and
+    //    S        |      X      |       G   goal: two ways, above and below
+    //  2 |        +-------------+       |
+    //    |                              |
+    //  0 +------------------------------+ x
+    //    0        3             7      10
+    og::SimpleSetupPtr blockWorld(unsigned int seed)
+    {
+        auto ss = std::make_shared<og::SimpleSetup>(test::planarWorld(10, 6, {{3, 2, 7, 4}}, 0.02));
+        const auto ends = test::polyline(ss->getSpaceInformation(), {{0.5, 3}, {9.5, 3}});
+        ob::ScopedState<> start(ss->getStateSpace(), ends.getState(0));
+        ob::ScopedState<> goal(ss->getStateSpace(), ends.getState(1));
+        ss->setStartAndGoalStates(start, goal);
+        auto planner = std::make_shared<CTopPRM>(ss->getSpaceInformation());
+        planner->params().setParam("seed", std::to_string(seed));
+        planner->params().setParam("samples", "300");
+        planner->params().setParam("uvd_resolution", "0.05");
+        ss->setPlanner(planner);
+        return ss;
+    }
+
+    std::vector<og::PathGeometric> solutions(const og::SimpleSetup &ss)
+    {
+        std::vector<og::PathGeometric> paths;
+        for (const auto &s : ss.getProblemDefinition()->getSolutions())
+            paths.push_back(*s.path_->as<og::PathGeometric>());
+        return paths;
+    }
+
+    std::vector<std::vector<double>> values(const og::PathGeometric &p)
+    {
+        std::vector<std::vector<double>> v;
+        for (std::size_t i = 0; i < p.getStateCount(); ++i)
+        {
+            std::vector<double> reals;
+            p.getSpaceInformation()->getStateSpace()->copyToReals(reals, p.getState(static_cast<unsigned int>(i)));
+            v.push_back(reals);
+        }
+        return v;
+    }
+
+    void expectDistinctValidPaths(const og::SimpleSetup &ss, double kappaS)
+    {
+        const auto paths = solutions(ss);
+        ASSERT_FALSE(paths.empty());
+        const auto si = ss.getSpaceInformation();
+        const auto *start = ss.getProblemDefinition()->getStartState(0);
+        const auto goal = ss.getProblemDefinition()->getGoal()->as<ob::GoalState>()->getState();
+        for (std::size_t i = 0; i < paths.size(); ++i)
+        {
+            EXPECT_TRUE(paths[i].check()) << "path " << i;
+            EXPECT_TRUE(si->equalStates(paths[i].getState(0), start));
+            EXPECT_TRUE(
+                si->equalStates(paths[i].getState(static_cast<unsigned int>(paths[i].getStateCount() - 1)), goal));
+            if (i > 0)
+                EXPECT_LE(paths[i - 1].length(), paths[i].length());
+            EXPECT_LE(paths[i].length(), kappaS * paths[0].length() + 1e-9);
+            for (std::size_t j = 0; j < i; ++j)
+                EXPECT_FALSE(uvdDeformable(paths[i], paths[j], 0.05, ob::plannerNonTerminatingCondition()))
+                    << "paths " << j << " and " << i;
+        }
+        EXPECT_DOUBLE_EQ(ss.getSolutionPath().length(), paths[0].length());
+    }
+} // namespace
+
+TEST(CTopPRM, FindsBothWaysAroundABlockInSimpleSetup)
+{
+    auto ss = blockWorld(1);
+    ASSERT_EQ(ss->solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_EQ(ss->getProblemDefinition()->getSolutionCount(), 2u);
+    expectDistinctValidPaths(*ss, 1.5);
+}
+
+TEST(CTopPRM, SameSeedGivesTheSamePathsBitForBit)
+{
+    auto a = blockWorld(9);
+    auto b = blockWorld(9);
+    ASSERT_TRUE(a->solve(5.0));
+    ASSERT_TRUE(b->solve(5.0));
+    const auto pa = solutions(*a);
+    const auto pb = solutions(*b);
+    ASSERT_EQ(pa.size(), pb.size());
+    for (std::size_t i = 0; i < pa.size(); ++i)
+        EXPECT_EQ(values(pa[i]), values(pb[i]));
+    // And again with the same planner after clear().
+    a->clear();
+    ASSERT_TRUE(a->solve(5.0));
+    const auto again = solutions(*a);
+    ASSERT_EQ(again.size(), pa.size());
+    for (std::size_t i = 0; i < pa.size(); ++i)
+        EXPECT_EQ(values(again[i]), values(pa[i]));
+}
+
+TEST(CTopPRM, SolvesTwiceAndTakesANewQuery)
+{
+    auto ss = blockWorld(2);
+    ASSERT_TRUE(ss->solve(5.0));
+    ASSERT_TRUE(ss->solve(5.0));
+    const auto ends = test::polyline(ss->getSpaceInformation(), {{5, 0.5}, {5, 5.5}});
+    ob::ScopedState<> start(ss->getStateSpace(), ends.getState(0));
+    ob::ScopedState<> goal(ss->getStateSpace(), ends.getState(1));
+    ss->setStartAndGoalStates(start, goal);
+    ASSERT_EQ(ss->solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
+    for (const auto &p : solutions(*ss))
+        EXPECT_EQ(test::xy(p.getState(0)), std::make_pair(5.0, 0.5));
+    ss->getPlanner()->clearQuery();
+    ss->getProblemDefinition()->clearSolutionPaths();
+    ASSERT_EQ(ss->solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
+    expectDistinctValidPaths(*ss, 1.5);
+}
+
+TEST(CTopPRM, HonoursAOneMillisecondLimit)
+{
+    auto ss = blockWorld(3);
+    ss->getPlanner()->params().setParam("samples", "1000000");
+    ss->setup();
+    const auto began = ompl::time::now();
+    const auto status = ss->solve(0.001);
+    const double seconds = ompl::time::seconds(ompl::time::now() - began);
+    // Generous for a loaded 2-core machine; unbounded, a million samples take minutes.
+    EXPECT_LT(seconds, 0.25);
+    EXPECT_TRUE(status == ob::PlannerStatus::TIMEOUT || status == ob::PlannerStatus::EXACT_SOLUTION);
+    if (status == ob::PlannerStatus::EXACT_SOLUTION)
+        expectDistinctValidPaths(*ss, 1.5);
+}
+
+TEST(CTopPRM, TimesOutWhenTheGoalIsWalledOff)
+{
+    auto ss = std::make_shared<og::SimpleSetup>(test::planarWorld(10, 6, {{4, -1, 5, 7}}));
+    const auto ends = test::polyline(ss->getSpaceInformation(), {{1, 3}, {9, 3}});
+    ss->setStartAndGoalStates(ob::ScopedState<>(ss->getStateSpace(), ends.getState(0)),
+                              ob::ScopedState<>(ss->getStateSpace(), ends.getState(1)));
+    ss->setPlanner(std::make_shared<CTopPRM>(ss->getSpaceInformation()));
+    EXPECT_EQ(ss->solve(0.3), ob::PlannerStatus::TIMEOUT);
+    EXPECT_EQ(ss->getProblemDefinition()->getSolutionCount(), 0u);
+}
+
+TEST(CTopPRM, ReportsInvalidStartAndGoal)
+{
+    auto ss = blockWorld(1);
+    const auto inside = test::polyline(ss->getSpaceInformation(), {{5, 3}, {9.5, 3}, {0.5, 3}});
+    ss->setStartAndGoalStates(ob::ScopedState<>(ss->getStateSpace(), inside.getState(0)),
+                              ob::ScopedState<>(ss->getStateSpace(), inside.getState(1)));
+    EXPECT_EQ(ss->solve(1.0), ob::PlannerStatus::INVALID_START);
+    ss->setStartAndGoalStates(ob::ScopedState<>(ss->getStateSpace(), inside.getState(2)),
+                              ob::ScopedState<>(ss->getStateSpace(), inside.getState(0)));
+    EXPECT_EQ(ss->solve(1.0), ob::PlannerStatus::INVALID_GOAL);
+}
+
+namespace
+{
+    class RightHalf : public ob::GoalRegion
+    {
+    public:
+        using ob::GoalRegion::GoalRegion;
+        double distanceGoal(const ob::State *s) const override { return std::max(0.0, 8.0 - test::xy(s).first); }
+    };
+} // namespace
+
+TEST(CTopPRM, RejectsAGoalItCannotSample)
+{
+    auto ss = blockWorld(1);
+    ss->setGoal(std::make_shared<RightHalf>(ss->getSpaceInformation()));
+    EXPECT_EQ(ss->solve(1.0), ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE);
+}
+
+TEST(CTopPRM, DeclaresEverySettingAsAParameter)
+{
+    CTopPRM planner(test::planarWorld(1, 1, {}));
+    for (const auto &name : settingNames())
+        EXPECT_TRUE(planner.params().hasParam(name)) << name;
+    EXPECT_TRUE(planner.params().setParam("kappa_p", "2.5"));
+    EXPECT_DOUBLE_EQ(planner.settings().kappaP, 2.5);
+    EXPECT_FALSE(planner.params().setParam("kappa_s", "0.2"));
+    EXPECT_DOUBLE_EQ(planner.settings().kappaS, 1.5);
+    CTopPRMSettings bad;
+    bad.kappaS = 0.2;
+    EXPECT_THROW(planner.setSettings(bad), std::invalid_argument);
+    planner.params().setParam("min_clusters", "12");
+    EXPECT_THROW(planner.setup(), ompl::Exception);
+}
+
+TEST(CTopPRM, PlannerDataHoldsTheClusteredRoadmapAndTheClusterGraph)
+{
+    auto ss = blockWorld(4);
+    ASSERT_TRUE(ss->solve(5.0));
+    ob::PlannerData data(ss->getSpaceInformation());
+    ss->getPlanner()->getPlannerData(data);
+    const auto &planner = *ss->getPlanner()->as<CTopPRM>();
+    const auto stats = planner.statistics();
+    EXPECT_EQ(data.numVertices(), stats.roadmapVertices);
+    EXPECT_EQ(data.numEdges(), 2 * stats.roadmapEdges);
+    EXPECT_EQ(data.numStartVertices(), 1u);
+    EXPECT_EQ(data.numGoalVertices(), 1u);
+    const auto centroids = parseIndexList(data.properties, property::centroidVertices);
+    ASSERT_EQ(centroids.size(), stats.clusters);
+    EXPECT_GE(stats.clusters, planner.settings().minClusters);
+    EXPECT_LE(stats.clusters, planner.settings().maxClusters);
+    for (std::size_t c = 0; c < centroids.size(); ++c)
+        EXPECT_EQ(data.getVertex(centroids[c]).getTag(), static_cast<int>(c));
+    for (unsigned int v = 0; v < data.numVertices(); ++v)
+        EXPECT_LT(data.getVertex(v).getTag(), static_cast<int>(stats.clusters));
+    const auto edges = parseIndexList(data.properties, property::clusterGraphEdges);
+    EXPECT_EQ(edges.size() % 2, 0u);
+    EXPECT_GE(edges.size() / 2, stats.clusters - 1);
+    EXPECT_EQ(data.properties.at("distinct paths INTEGER"), std::to_string(stats.distinctPaths));
+    EXPECT_GT(stats.roadmapMs, 0.0);
+}
+
+TEST(CTopPRM, PlansInSE2WithALambdaValidityChecker)
+{
+    //  The block world with a heading: a car-shaped point that only cares
+    //  about its position; SE(2) distance adds the heading difference.
+    auto space = std::make_shared<ob::SE2StateSpace>();
+    ob::RealVectorBounds bounds(2);
+    bounds.setLow(0, 0);
+    bounds.setHigh(0, 10);
+    bounds.setLow(1, 0);
+    bounds.setHigh(1, 6);
+    space->setBounds(bounds);
+    og::SimpleSetup ss(space);
+    ss.setStateValidityChecker(
+        [&ss](const ob::State *s)
+        {
+            const auto *se2 = s->as<ob::SE2StateSpace::StateType>();
+            const bool inBlock = se2->getX() >= 3 && se2->getX() <= 7 && se2->getY() >= 2 && se2->getY() <= 4;
+            return ss.getSpaceInformation()->satisfiesBounds(s) && !inBlock;
+        });
+    ss.getSpaceInformation()->setStateValidityCheckingResolution(0.002);
+    ob::ScopedState<ob::SE2StateSpace> start(space), goal(space);
+    start->setXY(0.5, 3);
+    start->setYaw(0);
+    goal->setXY(9.5, 3);
+    goal->setYaw(1.0);
+    ss.setStartAndGoalStates(start, goal);
+    auto planner = std::make_shared<CTopPRM>(ss.getSpaceInformation());
+    planner->params().setParam("seed", "3");
+    planner->params().setParam("samples", "300");
+    ss.setPlanner(planner);
+    ASSERT_EQ(ss.solve(10.0), ob::PlannerStatus::EXACT_SOLUTION);
+    const auto paths = solutions(ss);
+    ASSERT_EQ(paths.size(), 2u);
+    for (const auto &p : paths)
+        EXPECT_TRUE(p.check());
+    // One above the block, one below: the mean height of their interior states.
+    auto above = [](const og::PathGeometric &p)
+    {
+        double y = 0;
+        for (std::size_t i = 1; i + 1 < p.getStateCount(); ++i)
+            y += p.getState(static_cast<unsigned int>(i))->as<ob::SE2StateSpace::StateType>()->getY();
+        return y / static_cast<double>(p.getStateCount() - 2) > 3;
+    };
+    EXPECT_NE(above(paths[0]), above(paths[1]));
+}

@@ -1,0 +1,70 @@
+#pragma once
+
+// Tiny planar worlds for the unit tests: a rectangle of free space with
+// axis-aligned rectangular obstacles, checked by a lambda and OMPL's own
+// discrete motion validator (so the stages are tested on OMPL's interfaces,
+// not on ctopprm's FCL model).
+
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+
+#include <utility>
+#include <vector>
+
+namespace ctopprm::test
+{
+    struct Rect
+    {
+        double x0, y0, x1, y1;
+        bool contains(double x, double y) const { return x >= x0 && x <= x1 && y >= y0 && y <= y1; }
+    };
+
+    inline ompl::base::SpaceInformationPtr planarWorld(double width, double height, std::vector<Rect> obstacles,
+                                                       double resolution = 0.01)
+    {
+        auto space = std::make_shared<ompl::base::RealVectorStateSpace>(2);
+        ompl::base::RealVectorBounds bounds(2);
+        bounds.setLow(0, 0.0);
+        bounds.setHigh(0, width);
+        bounds.setLow(1, 0.0);
+        bounds.setHigh(1, height);
+        space->setBounds(bounds);
+        auto si = std::make_shared<ompl::base::SpaceInformation>(space);
+        si->setStateValidityChecker(
+            [si, obstacles](const ompl::base::State *s)
+            {
+                const auto *v = s->as<ompl::base::RealVectorStateSpace::StateType>();
+                if (!si->satisfiesBounds(s))
+                    return false;
+                for (const auto &r : obstacles)
+                    if (r.contains(v->values[0], v->values[1]))
+                        return false;
+                return true;
+            });
+        si->setStateValidityCheckingResolution(resolution / space->getMaximumExtent());
+        si->setup();
+        return si;
+    }
+
+    inline ompl::geometric::PathGeometric polyline(const ompl::base::SpaceInformationPtr &si,
+                                                   const std::vector<std::pair<double, double>> &points)
+    {
+        ompl::geometric::PathGeometric path(si);
+        ompl::base::State *s = si->allocState();
+        for (const auto &[x, y] : points)
+        {
+            s->as<ompl::base::RealVectorStateSpace::StateType>()->values[0] = x;
+            s->as<ompl::base::RealVectorStateSpace::StateType>()->values[1] = y;
+            path.append(s);
+        }
+        si->freeState(s);
+        return path;
+    }
+
+    inline std::pair<double, double> xy(const ompl::base::State *s)
+    {
+        const auto *v = s->as<ompl::base::RealVectorStateSpace::StateType>();
+        return {v->values[0], v->values[1]};
+    }
+} // namespace ctopprm::test
