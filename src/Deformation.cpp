@@ -36,12 +36,24 @@ namespace ctopprm
         StateList pb(si);
         sampleByArcLength(a, std::max<std::size_t>(n, 2), pa);
         sampleByArcLength(b, std::max<std::size_t>(n, 2), pb);
+        const std::size_t count = pa.size();
+        const auto shift = static_cast<std::size_t>(std::ceil(std::abs(a.length() - b.length()) / resolution)) + 1;
+        auto matched = [&](std::size_t k)
+        {
+            if (si->checkMotion(pa[k], pb[k]))
+                return true;
+            for (std::size_t j = 1; j <= shift; ++j)
+                if ((k + j < count && si->checkMotion(pa[k], pb[k + j])) ||
+                    (k >= j && si->checkMotion(pa[k], pb[k - j])))
+                    return true;
+            return false;
+        };
         std::size_t tested = 0;
-        for (const std::size_t k : coarseToFineOrder(pa.size()))
+        for (const std::size_t k : coarseToFineOrder(count))
         {
             if (++tested % 32 == 0 && ptc)
                 return true;
-            if (!si->checkMotion(pa[k], pb[k]))
+            if (!matched(k))
                 return false;
         }
         return true;

@@ -13,6 +13,14 @@ namespace ctopprm
     /// si->checkMotion (so a user's motion validator decides) and the test
     /// stops at the first blocked one.
     ///
+    /// A blocked a(s)-b(s) is forgiven when a(s) sees a point of b at most
+    /// ceil(||a| - |b|| / resolution) + 1 samples away: that covers the gap
+    /// between normalised and absolute arc length and the sampling. Without
+    /// it, two taut paths round the same corner (the output of shortening)
+    /// differ by a chord that cuts the corner by a millimetre, which an exact
+    /// motion validator rejects, and one class is reported twice. The paper's
+    /// point-wise checks at Delta d let such chords pass in the same way.
+    ///
     /// Returns true when deformable. When \p ptc fires the answer is
     /// unfinished and the caller must discard it.
     bool uvdDeformable(const ompl::geometric::PathGeometric &a, const ompl::geometric::PathGeometric &b,

@@ -16,3 +16,17 @@ add_executable(ctopprm_tests
 target_include_directories(ctopprm_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ctopprm_tests PRIVATE ctopprm Boost::graph GTest::gtest_main)
 gtest_discover_tests(ctopprm_tests DISCOVERY_TIMEOUT 60)
+
+# The scene library, its FCL model and the paper's scenes.
+add_executable(ctopprm_scene_tests
+  scene/SceneLoaderTest.cpp
+  scene/WallDecompositionTest.cpp
+  scene/CollisionWorldTest.cpp
+  scene/MotionValidatorsTest.cpp
+  scene/GateLabellerTest.cpp
+  scene/PaperScenesTest.cpp
+  scene/ScenePlanningTest.cpp)
+target_include_directories(ctopprm_scene_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_compile_definitions(ctopprm_scene_tests PRIVATE CTOPPRM_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
+target_link_libraries(ctopprm_scene_tests PRIVATE ctopprm_scene GTest::gtest_main)
+gtest_discover_tests(ctopprm_scene_tests DISCOVERY_TIMEOUT 60)

@@ -63,3 +63,23 @@ TEST(Deformation, CoarseToFineOrderVisitsEveryIndexOnceEndsFirst)
     const std::vector<std::size_t> nine{0, 8, 4, 2, 6, 1, 3, 5, 7};
     EXPECT_EQ(coarseToFineOrder(9), nine);
 }
+
+//  Two taut paths round the same corner C of a block, one a little longer:
+//  at equal arc-length fractions one is past C while the other is not, and
+//  the chord between them cuts the corner. They are one class all the same.
+//
+//  y 3 +------------------+
+//      |        C .       |
+//  2   | S ----' +--+ '-- G
+//      |         |XX|     |
+//  0   +---------+--+-----+ x
+TEST(Deformation, TautPathsRoundTheSameCornerAreDeformable)
+{
+    const auto si = planarWorld(10, 3, {{4, 0, 5, 2}}, 0.001);
+    const auto a = polyline(si, {{0.5, 1.5}, {4, 2.02}, {5, 2.02}, {9.5, 1.5}});
+    const auto b = polyline(si, {{0.5, 1.5}, {2, 1.7}, {4, 2.05}, {5, 2.05}, {9.5, 1.5}});
+    ASSERT_TRUE(a.check());
+    ASSERT_TRUE(b.check());
+    EXPECT_TRUE(uvdDeformable(a, b, 0.05, never));
+    EXPECT_TRUE(uvdDeformable(b, a, 0.05, never));
+}
