@@ -8,6 +8,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+option(BUILD_SHARED_LIBS "Build shared libraries" ON)
 option(CTOPPRM_BUILD_TESTS "Build the gtest suite" ON)
 option(CTOPPRM_BUILD_CLI "Build the ctopprm command line" ON)
 option(CTOPPRM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
@@ -26,6 +27,7 @@ if(CTOPPRM_BUILD_CLI)
   find_package(CLI11 REQUIRED)
 endif()
 include(GNUInstallDirs)
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
 set(warnings -Wall -Wextra -Wpedantic -Wshadow)
 

@@ -25,8 +25,25 @@ add_executable(ctopprm_scene_tests
   scene/MotionValidatorsTest.cpp
   scene/GateLabellerTest.cpp
   scene/PaperScenesTest.cpp
-  scene/ScenePlanningTest.cpp)
+  scene/ScenePlanningTest.cpp
+  BenchmarkTest.cpp)
 target_include_directories(ctopprm_scene_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(ctopprm_scene_tests PRIVATE CTOPPRM_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 target_link_libraries(ctopprm_scene_tests PRIVATE ctopprm_scene GTest::gtest_main)
 gtest_discover_tests(ctopprm_scene_tests DISCOVERY_TIMEOUT 60)
+
+# The command line as a user runs it.
+if(CTOPPRM_BUILD_CLI)
+  add_executable(ctopprm_cli_tests cli/CommandLineTest.cpp)
+  target_compile_definitions(ctopprm_cli_tests PRIVATE
+    CTOPPRM_CLI="$<TARGET_FILE:ctopprm_cli>" CTOPPRM_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
+  target_link_libraries(ctopprm_cli_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
+  add_dependencies(ctopprm_cli_tests ctopprm_cli)
+  gtest_discover_tests(ctopprm_cli_tests DISCOVERY_TIMEOUT 60)
+endif()
+
+# find_package(ctopprm) from an installed copy.
+add_test(NAME Package.ConsumerBuildsAgainstTheInstalledPackage
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/consumer
+          ${PROJECT_SOURCE_DIR}/scenes)
+set_tests_properties(Package.ConsumerBuildsAgainstTheInstalledPackage PROPERTIES TIMEOUT 300)
