@@ -42,8 +42,11 @@ if(CTOPPRM_BUILD_CLI)
   gtest_discover_tests(ctopprm_cli_tests DISCOVERY_TIMEOUT 60)
 endif()
 
-# find_package(ctopprm) from an installed copy.
-add_test(NAME Package.ConsumerBuildsAgainstTheInstalledPackage
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/consumer
-          ${PROJECT_SOURCE_DIR}/scenes)
-set_tests_properties(Package.ConsumerBuildsAgainstTheInstalledPackage PROPERTIES TIMEOUT 300)
+# find_package(ctopprm) from an installed copy (not with sanitizers: the
+# consumer would need their runtime too).
+if(NOT CTOPPRM_SANITIZE)
+  add_test(NAME Package.ConsumerBuildsAgainstTheInstalledPackage
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/consumer
+            ${PROJECT_SOURCE_DIR}/scenes)
+  set_tests_properties(Package.ConsumerBuildsAgainstTheInstalledPackage PROPERTIES TIMEOUT 300)
+endif()

@@ -129,8 +129,8 @@ namespace ctopprm::cli
             writeFileAtomically(options.jsonPath, planResultJson(scene, query, options, result));
         if (!options.svgPath.empty())
         {
-            const SvgOverlay overlay = options.drawClusters ? roadmapOverlay(data, position) : SvgOverlay{};
-            writeFileAtomically(options.svgPath, renderSvg(scene, query, result.paths, overlay));
+            const SvgOverlay overlay = options.layers.needPlannerData() ? roadmapOverlay(data, position) : SvgOverlay{};
+            writeFileAtomically(options.svgPath, renderSvg(scene, query, result.paths, overlay, options.layers));
         }
         return result.solved ? 0 : 1;
     }

@@ -9,6 +9,17 @@
 
 namespace ctopprm::cli
 {
+    /// What an SVG shows besides the scene: the stages of CTopPRM (the paper's Fig. 2).
+    struct SvgLayers
+    {
+        bool roadmap{false};      ///< roadmap vertices and edges
+        bool clusters{false};     ///< vertices coloured by cluster, centroids
+        bool clusterGraph{false}; ///< the cluster graph between centroids
+        bool paths{true};         ///< the returned paths
+
+        bool needPlannerData() const { return roadmap || clusters || clusterGraph; }
+    };
+
     struct PlanOptions
     {
         std::string scenePath;
@@ -18,7 +29,7 @@ namespace ctopprm::cli
         double timeLimit{10.0}; ///< seconds
         std::string jsonPath;   ///< empty: none
         std::string svgPath;    ///< empty: none
-        bool drawClusters{false};
+        SvgLayers layers;
         std::optional<scene::MotionCheck> motionCheck; ///< empty: the scene's
         std::vector<std::string> overrides;            ///< "name=value" planner parameters
     };

@@ -243,7 +243,7 @@ namespace ctopprm::cli
     } // namespace
 
     std::string renderSvg(const scene::Scene &scene, const scene::Query &query, const std::vector<PlannedPath> &paths,
-                          const SvgOverlay &overlay)
+                          const SvgOverlay &overlay, const SvgLayers &layers)
     {
         const auto &b = scene.bounds;
         const double scale = panelWidth / b.size().x();
@@ -280,25 +280,33 @@ namespace ctopprm::cli
                    "font-size=\"11\" font-family=\"sans-serif\" fill=\"#444\"");
             d.obstacles(view);
             d.gates(view);
-            for (const auto &[i, j] : overlay.edges)
-                d.polyline(view, {overlay.vertices[i].point, overlay.vertices[j].point},
-                           "stroke=\"#bbb\" stroke-width=\"0.4\"");
-            for (const auto &v : overlay.vertices)
-                d.circle(view.map(v.point), 1.8,
-                         std::string("fill=\"") + colour(static_cast<std::size_t>(std::max(0, v.cluster))) + "\"");
-            for (const auto &[ci, cj] : overlay.clusterEdges)
-                if (ci < overlay.centroids.size() && cj < overlay.centroids.size())
-                    d.polyline(
-                        view,
-                        {overlay.vertices[overlay.centroids[ci]].point, overlay.vertices[overlay.centroids[cj]].point},
-                        "stroke=\"#222\" stroke-width=\"1.6\" stroke-dasharray=\"6 3\"");
-            for (std::size_t c = 0; c < overlay.centroids.size(); ++c)
-                d.circle(view.map(overlay.vertices[overlay.centroids[c]].point), 5.0,
-                         std::string("fill=\"") + colour(c) + "\" stroke=\"black\" stroke-width=\"1.5\"");
-            for (std::size_t p = paths.size(); p-- > 0;)
-                d.polyline(view, paths[p].points,
-                           std::string("stroke=\"") + colour(p) +
-                               "\" stroke-width=\"2.6\" stroke-linejoin=\"round\" stroke-opacity=\"0.9\"");
+            if (layers.roadmap)
+                for (const auto &[i, j] : overlay.edges)
+                    d.polyline(view, {overlay.vertices[i].point, overlay.vertices[j].point},
+                               "stroke=\"#bbb\" stroke-width=\"0.4\"");
+            if (layers.roadmap || layers.clusters)
+                for (const auto &v : overlay.vertices)
+                {
+                    const auto fill =
+                        layers.clusters ? colour(static_cast<std::size_t>(std::max(0, v.cluster))) : "#888";
+                    d.circle(view.map(v.point), 1.8, std::string("fill=\"") + fill + "\"");
+                }
+            if (layers.clusterGraph)
+                for (const auto &[ci, cj] : overlay.clusterEdges)
+                    if (ci < overlay.centroids.size() && cj < overlay.centroids.size())
+                        d.polyline(view,
+                                   {overlay.vertices[overlay.centroids[ci]].point,
+                                    overlay.vertices[overlay.centroids[cj]].point},
+                                   "stroke=\"#222\" stroke-width=\"1.6\" stroke-dasharray=\"6 3\"");
+            if (layers.clusters || layers.clusterGraph)
+                for (std::size_t c = 0; c < overlay.centroids.size(); ++c)
+                    d.circle(view.map(overlay.vertices[overlay.centroids[c]].point), 5.0,
+                             std::string("fill=\"") + colour(c) + "\" stroke=\"black\" stroke-width=\"1.5\"");
+            if (layers.paths)
+                for (std::size_t p = paths.size(); p-- > 0;)
+                    d.polyline(view, paths[p].points,
+                               std::string("stroke=\"") + colour(p) +
+                                   "\" stroke-width=\"2.6\" stroke-linejoin=\"round\" stroke-opacity=\"0.9\"");
             d.circle(view.map(query.start), 6.0, "fill=\"#2ca02c\" stroke=\"black\"");
             d.circle(view.map(query.goal), 6.0, "fill=\"#d62728\" stroke=\"black\"");
         }

@@ -8,6 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <iostream>
 
 namespace
@@ -40,8 +41,15 @@ int main(int argc, char **argv)
     planCmd->add_option("-t,--time-limit", plan.timeLimit, "time limit in seconds")->capture_default_str();
     planCmd->add_option("--json", plan.jsonPath, "write the paths and timings as JSON to this file");
     planCmd->add_option("--svg", plan.svgPath, "draw the scene and the paths as SVG to this file");
-    planCmd->add_flag("--draw-clusters", plan.drawClusters,
-                      "also draw the roadmap, its clusters and the cluster graph");
+    bool drawClusters = false;
+    planCmd->add_flag("--draw-clusters", drawClusters,
+                      "draw the roadmap, its clusters and the cluster graph under the paths");
+    std::vector<std::string> layers;
+    planCmd
+        ->add_option("--layers", layers,
+                     "what the SVG shows, comma separated: roadmap, clusters, graph, paths (default: paths)")
+        ->delimiter(',')
+        ->check(CLI::IsMember({"roadmap", "clusters", "graph", "paths"}));
     planCmd->add_option("--motion-validator", motion, "swept_sphere or discrete (default: the scene's)")
         ->check(CLI::IsMember({"swept_sphere", "discrete"}));
     planCmd->add_option("--set", plan.overrides, "planner parameter NAME=VALUE (repeatable)");
@@ -71,6 +79,13 @@ int main(int argc, char **argv)
         {
             ctopprm::cli::runCheck(checkPath, std::cout);
             return 0;
+        }
+        if (drawClusters)
+            plan.layers = {true, true, true, true};
+        if (!layers.empty())
+        {
+            auto has = [&](const char *name) { return std::find(layers.begin(), layers.end(), name) != layers.end(); };
+            plan.layers = {has("roadmap"), has("clusters"), has("graph"), has("paths")};
         }
         if (!motion.empty())
             plan.motionCheck =
