@@ -57,27 +57,25 @@ namespace ctopprm
         specs_.multithreaded = false;
         specs_.directed = false;
 
-        forEachSetting(
-            [this](const auto &field)
-            {
-                using T = std::remove_reference_t<decltype(settings_.*field.member)>;
-                params().declareParam<T>(
-                    field.name,
-                    [this, field](T value)
-                    {
-                        checkSettingRange(field.name, static_cast<double>(value), field.min, field.max);
-                        settings_.*field.member = value;
-                    },
-                    [this, field]() { return settings_.*field.member; });
-                params()[field.name].setRangeSuggestion(field.rangeSuggestion);
-            });
+        forEachSetting([this](const auto &field) {
+            using T = std::remove_reference_t<decltype(settings_.*field.member)>;
+            params().declareParam<T>(
+                field.name,
+                [this, field](T value) {
+                    checkSettingRange(field.name, static_cast<double>(value), field.min, field.max);
+                    settings_.*field.member = value;
+                },
+                [this, field]() { return settings_.*field.member; });
+            params()[field.name].setRangeSuggestion(field.rangeSuggestion);
+        });
 
         auto count = [this](const char *name, const std::atomic<std::size_t> &value) {
             addPlannerProgressProperty(std::string(name) + " INTEGER",
                                        [&value] { return std::to_string(value.load()); });
         };
-        auto real = [this](const char *name, const std::atomic<double> &value)
-        { addPlannerProgressProperty(std::string(name) + " REAL", [&value] { return ompl::toString(value.load()); }); };
+        auto real = [this](const char *name, const std::atomic<double> &value) {
+            addPlannerProgressProperty(std::string(name) + " REAL", [&value] { return ompl::toString(value.load()); });
+        };
         count("roadmap vertices", roadmapVertices_);
         count("roadmap edges", roadmapEdges_);
         count("clusters", clusters_);

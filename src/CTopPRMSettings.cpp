@@ -41,9 +41,9 @@ namespace ctopprm
 
     void CTopPRMSettings::validate() const
     {
-        forEachSetting(
-            [this](const auto &field)
-            { checkSettingRange(field.name, static_cast<double>(this->*field.member), field.min, field.max); });
+        forEachSetting([this](const auto &field) {
+            checkSettingRange(field.name, static_cast<double>(this->*field.member), field.min, field.max);
+        });
         if (minClusters > maxClusters)
             throw std::invalid_argument("setting min_clusters: " + std::to_string(minClusters) +
                                         " is above max_clusters " + std::to_string(maxClusters));
@@ -52,17 +52,15 @@ namespace ctopprm
     void setSetting(CTopPRMSettings &settings, const std::string &name, const std::string &value)
     {
         bool found = false;
-        forEachSetting(
-            [&](const auto &field)
-            {
-                if (name != field.name)
-                    return;
-                using T = std::remove_reference_t<decltype(settings.*field.member)>;
-                const T parsed = parseNumber<T>(name, value);
-                checkSettingRange(field.name, static_cast<double>(parsed), field.min, field.max);
-                settings.*field.member = parsed;
-                found = true;
-            });
+        forEachSetting([&](const auto &field) {
+            if (name != field.name)
+                return;
+            using T = std::remove_reference_t<decltype(settings.*field.member)>;
+            const T parsed = parseNumber<T>(name, value);
+            checkSettingRange(field.name, static_cast<double>(parsed), field.min, field.max);
+            settings.*field.member = parsed;
+            found = true;
+        });
         if (!found)
             throw std::invalid_argument("unknown setting '" + name + "'");
     }
@@ -71,17 +69,15 @@ namespace ctopprm
     {
         std::string text;
         bool found = false;
-        forEachSetting(
-            [&](const auto &field)
-            {
-                if (name != field.name)
-                    return;
-                std::ostringstream out;
-                out.imbue(std::locale::classic());
-                out << settings.*field.member;
-                text = out.str();
-                found = true;
-            });
+        forEachSetting([&](const auto &field) {
+            if (name != field.name)
+                return;
+            std::ostringstream out;
+            out.imbue(std::locale::classic());
+            out << settings.*field.member;
+            text = out.str();
+            found = true;
+        });
         if (!found)
             throw std::invalid_argument("unknown setting '" + name + "'");
         return text;

@@ -102,8 +102,7 @@ namespace ctopprm
 
     std::vector<Vertex> bridgePath(const Clustering &c, const ClusterBridge &bridge)
     {
-        auto towardsCentroid = [&c](Vertex from)
-        {
+        auto towardsCentroid = [&c](Vertex from) {
             std::vector<Vertex> chain{from};
             while (c.parent[chain.back()] != chain.back())
                 chain.push_back(c.parent[chain.back()]);

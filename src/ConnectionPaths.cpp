@@ -7,8 +7,7 @@ namespace ctopprm
 {
     ConnectionPaths::ConnectionPaths(const Roadmap &roadmap, double resolution)
         : roadmap_(roadmap), resolution_(resolution)
-    {
-    }
+    {}
 
     std::shared_ptr<const ompl::geometric::PathGeometric>
     ConnectionPaths::path(const Clustering &clustering, const ClusterBridge &bridge,

@@ -38,8 +38,7 @@ namespace ctopprm
         sampleByArcLength(b, std::max<std::size_t>(n, 2), pb);
         const std::size_t count = pa.size();
         const auto shift = static_cast<std::size_t>(std::ceil(std::abs(a.length() - b.length()) / resolution)) + 1;
-        auto matched = [&](std::size_t k)
-        {
+        auto matched = [&](std::size_t k) {
             if (si->checkMotion(pa[k], pb[k]))
                 return true;
             for (std::size_t j = 1; j <= shift; ++j)

@@ -15,8 +15,7 @@ namespace ctopprm
                 , maxPaths_(maxPaths)
                 , ptc_(ptc)
                 , onPath_(boost::num_vertices(graph), false)
-            {
-            }
+            {}
 
             std::vector<ClusterPath> run(std::size_t start)
             {

@@ -59,8 +59,9 @@ namespace ctopprm
         : roadmap_(roadmap), sampler_(sampler), settings_(settings), neighbours_(std::make_unique<Neighbours>())
     {
         const auto si = roadmap_.spaceInformation();
-        neighbours_->index.setDistanceFunction([this, si](const Vertex &a, const Vertex &b)
-                                               { return si->distance(roadmap_.state(a), roadmap_.state(b)); });
+        neighbours_->index.setDistanceFunction([this, si](const Vertex &a, const Vertex &b) {
+            return si->distance(roadmap_.state(a), roadmap_.state(b));
+        });
         for (Vertex v = 0; v < roadmap_.vertexCount(); ++v)
             neighbours_->index.add(v);
     }

@@ -29,8 +29,7 @@ TEST(CTopPRMSettings, SetsAndGetsByParameterName)
 TEST(CTopPRMSettings, RejectsBadValuesWithTheirName)
 {
     CTopPRMSettings s;
-    auto message = [&](const std::string &name, const std::string &value)
-    {
+    auto message = [&](const std::string &name, const std::string &value) {
         try
         {
             setSetting(s, name, value);

@@ -243,13 +243,11 @@ TEST(CTopPRM, PlansInSE2WithALambdaValidityChecker)
     bounds.setHigh(1, 6);
     space->setBounds(bounds);
     og::SimpleSetup ss(space);
-    ss.setStateValidityChecker(
-        [&ss](const ob::State *s)
-        {
-            const auto *se2 = s->as<ob::SE2StateSpace::StateType>();
-            const bool inBlock = se2->getX() >= 3 && se2->getX() <= 7 && se2->getY() >= 2 && se2->getY() <= 4;
-            return ss.getSpaceInformation()->satisfiesBounds(s) && !inBlock;
-        });
+    ss.setStateValidityChecker([&ss](const ob::State *s) {
+        const auto *se2 = s->as<ob::SE2StateSpace::StateType>();
+        const bool inBlock = se2->getX() >= 3 && se2->getX() <= 7 && se2->getY() >= 2 && se2->getY() <= 4;
+        return ss.getSpaceInformation()->satisfiesBounds(s) && !inBlock;
+    });
     ss.getSpaceInformation()->setStateValidityCheckingResolution(0.002);
     ob::ScopedState<ob::SE2StateSpace> start(space), goal(space);
     start->setXY(0.5, 3);
@@ -267,8 +265,7 @@ TEST(CTopPRM, PlansInSE2WithALambdaValidityChecker)
     for (const auto &p : paths)
         EXPECT_TRUE(p.check());
     // One above the block, one below: the mean height of their interior states.
-    auto above = [](const og::PathGeometric &p)
-    {
+    auto above = [](const og::PathGeometric &p) {
         double y = 0;
         for (std::size_t i = 1; i + 1 < p.getStateCount(); ++i)
             y += p.getState(static_cast<unsigned int>(i))->as<ob::SE2StateSpace::StateType>()->getY();

@@ -31,17 +31,17 @@ namespace ctopprm::test
         bounds.setHigh(1, height);
         space->setBounds(bounds);
         auto si = std::make_shared<ompl::base::SpaceInformation>(space);
-        si->setStateValidityChecker(
-            [si, obstacles](const ompl::base::State *s)
-            {
-                const auto *v = s->as<ompl::base::RealVectorStateSpace::StateType>();
-                if (!si->satisfiesBounds(s))
+        // A raw pointer: the checker is owned by si, and a shared one would keep si alive forever.
+        const ompl::base::SpaceInformation *raw = si.get();
+        si->setStateValidityChecker([raw, obstacles](const ompl::base::State *s) {
+            const auto *v = s->as<ompl::base::RealVectorStateSpace::StateType>();
+            if (!raw->satisfiesBounds(s))
+                return false;
+            for (const auto &r : obstacles)
+                if (r.contains(v->values[0], v->values[1]))
                     return false;
-                for (const auto &r : obstacles)
-                    if (r.contains(v->values[0], v->values[1]))
-                        return false;
-                return true;
-            });
+            return true;
+        });
         si->setStateValidityCheckingResolution(resolution / space->getMaximumExtent());
         si->setup();
         return si;

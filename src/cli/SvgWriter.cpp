@@ -34,13 +34,14 @@ namespace ctopprm::cli
 
         std::vector<Point2> convexHull(std::vector<Point2> p)
         {
-            std::sort(p.begin(), p.end(),
-                      [](const Point2 &a, const Point2 &b)
-                      { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
+            std::sort(p.begin(), p.end(), [](const Point2 &a, const Point2 &b) {
+                return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+            });
             if (p.size() < 3)
                 return p;
-            auto cross = [](const Point2 &o, const Point2 &a, const Point2 &b)
-            { return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x(); };
+            auto cross = [](const Point2 &o, const Point2 &a, const Point2 &b) {
+                return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
+            };
             std::vector<Point2> hull(2 * p.size());
             std::size_t k = 0;
             for (std::size_t i = 0; i < p.size(); ++i)
@@ -181,8 +182,7 @@ namespace ctopprm::cli
                                                                                   const View &view) const
             {
                 std::vector<std::pair<double, std::vector<Eigen::Vector3d>>> result;
-                auto add = [&](const std::vector<Eigen::Vector3d> &points)
-                {
+                auto add = [&](const std::vector<Eigen::Vector3d> &points) {
                     double top = -1e300;
                     double near = 1e300;
                     for (const auto &p : points)

@@ -38,8 +38,7 @@ namespace ctopprm::scene
     std::vector<std::string> gateLabel(const std::vector<Eigen::Vector3d> &polyline, const std::vector<Gate> &gates)
     {
         std::vector<std::string> label;
-        auto add = [&](const std::string &name)
-        {
+        auto add = [&](const std::string &name) {
             if (label.empty() || label.back() != name)
                 label.push_back(name);
         };

@@ -14,8 +14,7 @@ namespace ctopprm::scene
         , robotRadius_(robotRadius)
         , position_(position)
         , resolution_(resolution)
-    {
-    }
+    {}
 
     unsigned int ResolutionMotionValidator::steps(const ompl::base::State *s1, const ompl::base::State *s2) const
     {

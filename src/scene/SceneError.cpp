@@ -18,6 +18,5 @@ namespace ctopprm::scene
 
     SceneError::SceneError(const std::string &file, int line, const std::string &key, const std::string &message)
         : std::runtime_error(format(file, line, key, message)), file_(file), line_(line), key_(key)
-    {
-    }
+    {}
 } // namespace ctopprm::scene

@@ -24,8 +24,7 @@ namespace ctopprm::scene
         public:
             Field(YAML::Node node, std::string path, const std::string &file)
                 : node_(std::move(node)), path_(std::move(path)), file_(file)
-            {
-            }
+            {}
 
             const std::string &path() const { return path_; }
             int line() const { return node_.Mark().line >= 0 ? node_.Mark().line + 1 : 0; }

@@ -8,8 +8,7 @@ namespace ctopprm::scene
                                                            std::shared_ptr<const CollisionWorld> world,
                                                            double robotRadius, RobotPosition position)
         : ompl::base::MotionValidator(si), world_(std::move(world)), robotRadius_(robotRadius), position_(position)
-    {
-    }
+    {}
 
     bool SweptSphereMotionValidator::free(const ompl::base::State *s1, const ompl::base::State *s2) const
     {

@@ -47,12 +47,11 @@ namespace ctopprm::scene
         // gives O(h^2) boxes rather than one per cell.
         const auto u = cuts(wall, 0);
         const auto v = cuts(wall, 1);
-        auto solid = [&](std::size_t i, std::size_t j)
-        {
+        auto solid = [&](std::size_t i, std::size_t j) {
             const Eigen::Vector2d mid(0.5 * (u[i] + u[i + 1]), 0.5 * (v[j] + v[j + 1]));
-            return std::none_of(wall.holes.begin(), wall.holes.end(),
-                                [&](const Wall::Hole &h)
-                                { return (mid.array() > h.min.array()).all() && (mid.array() < h.max.array()).all(); });
+            return std::none_of(wall.holes.begin(), wall.holes.end(), [&](const Wall::Hole &h) {
+                return (mid.array() > h.min.array()).all() && (mid.array() < h.max.array()).all();
+            });
         };
         std::vector<AlignedBox> boxes;
         for (std::size_t i = 0; i + 1 < u.size(); ++i)

@@ -149,8 +149,7 @@ TEST_F(CommandLine, BadInputGetsOneLineExitTwoAndNoOutputFile)
 {
     write("block.obj", blockObj);
     int variants = 0;
-    auto variant = [&](const std::string &from, const std::string &to)
-    {
+    auto variant = [&](const std::string &from, const std::string &to) {
         std::string text = tiny;
         const auto at = text.find(from);
         EXPECT_NE(at, std::string::npos) << from;

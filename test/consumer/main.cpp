@@ -13,12 +13,10 @@ int main()
     auto space = std::make_shared<ob::RealVectorStateSpace>(2);
     space->setBounds(0.0, 10.0);
     ompl::geometric::SimpleSetup ss(space);
-    ss.setStateValidityChecker(
-        [](const ob::State *s)
-        {
-            const auto *v = s->as<ob::RealVectorStateSpace::StateType>();
-            return !(v->values[0] > 4 && v->values[0] < 6 && v->values[1] > 3 && v->values[1] < 7);
-        });
+    ss.setStateValidityChecker([](const ob::State *s) {
+        const auto *v = s->as<ob::RealVectorStateSpace::StateType>();
+        return !(v->values[0] > 4 && v->values[0] < 6 && v->values[1] > 3 && v->values[1] < 7);
+    });
     ob::ScopedState<> start(space), goal(space);
     start[0] = 1;
     start[1] = 5;

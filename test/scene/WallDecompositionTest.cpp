@@ -27,8 +27,7 @@ TEST(WallDecomposition, SolidBoxesCoverTheWallButNotItsHoles)
     for (const auto &b : boxes)
         volume += b.size().prod();
     EXPECT_NEAR(volume, 10 * 6 - 2 * 2, 1e-12);
-    auto solid = [&](double x, double z)
-    {
+    auto solid = [&](double x, double z) {
         for (const auto &b : boxes)
             if (b.contains({x, 0.5, z}))
                 return true;
