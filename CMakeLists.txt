@@ -34,7 +34,9 @@ set(warnings -Wall -Wextra -Wpedantic -Wshadow)
 # The planners: OMPL, Boost.Graph and Eigen only.
 add_library(ctopprm
   src/CTopPRM.cpp
+  src/MultiPathPlanner.cpp
   src/CTopPRMSettings.cpp
+  src/Settings.cpp
   src/SeededSampler.cpp
   src/Roadmap.cpp
   src/Clustering.cpp

@@ -3,6 +3,7 @@
 #include "SeededSampler.h"
 
 #include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
+#include <ompl/util/Console.h>
 
 #include <boost/graph/dijkstra_shortest_paths.hpp>
 
@@ -103,5 +104,31 @@ namespace ctopprm
             }
         }
         return static_cast<unsigned int>(roadmap_.vertexCount() - first);
+    }
+
+    ompl::geometric::PathGeometric toPath(const Roadmap &roadmap, const RoadmapPath &path)
+    {
+        ompl::geometric::PathGeometric result(roadmap.spaceInformation());
+        for (Vertex v : path.vertices)
+            result.append(roadmap.state(v));
+        return result;
+    }
+
+    std::optional<RoadmapPath> buildConnectedRoadmap(Roadmap &roadmap, const ompl::base::State *start,
+                                                     const ompl::base::State *goal, SeededSampler &sampler,
+                                                     const RoadmapSettings &settings,
+                                                     const ompl::base::PlannerTerminationCondition &ptc)
+    {
+        roadmap.addVertex(start);
+        roadmap.addVertex(goal);
+        RoadmapBuilder builder(roadmap, sampler, settings);
+        for (unsigned int batch = settings.samples - 2; !ptc; batch = settings.samples)
+        {
+            builder.grow(batch, ptc);
+            if (auto shortest = shortestPath(roadmap, Roadmap::start, Roadmap::goal))
+                return shortest;
+            OMPL_DEBUG("roadmap: start and goal not connected with %zu vertices; growing it", roadmap.vertexCount());
+        }
+        return std::nullopt;
     }
 } // namespace ctopprm

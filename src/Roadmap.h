@@ -2,6 +2,7 @@
 
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/SpaceInformation.h>
+#include <ompl/geometric/PathGeometric.h>
 
 #include <boost/graph/adjacency_list.hpp>
 
@@ -64,6 +65,9 @@ namespace ctopprm
     };
     std::optional<RoadmapPath> shortestPath(const Roadmap &roadmap, Vertex from, Vertex to);
 
+    /// The states of \p path as an OMPL path.
+    ompl::geometric::PathGeometric toPath(const Roadmap &roadmap, const RoadmapPath &path);
+
     /// Settings of the roadmap stage.
     struct RoadmapSettings
     {
@@ -95,4 +99,13 @@ namespace ctopprm
         std::unique_ptr<Neighbours> neighbours_;
         Vertex joined_{0}; ///< vertices below this index have tried their neighbours
     };
+
+    /// The roadmap stage of CTopPRM and the blocking-spheres planner: \p start
+    /// (vertex 0), \p goal (vertex 1) and samples - 2 samples, grown by
+    /// `samples` more vertices at a time until start and goal are connected.
+    /// Returns the shortest path, or nothing when \p ptc fired first.
+    std::optional<RoadmapPath> buildConnectedRoadmap(Roadmap &roadmap, const ompl::base::State *start,
+                                                     const ompl::base::State *goal, SeededSampler &sampler,
+                                                     const RoadmapSettings &settings,
+                                                     const ompl::base::PlannerTerminationCondition &ptc);
 } // namespace ctopprm

@@ -191,7 +191,7 @@ TEST(CTopPRM, RejectsAGoalItCannotSample)
 TEST(CTopPRM, DeclaresEverySettingAsAParameter)
 {
     CTopPRM planner(test::planarWorld(1, 1, {}));
-    for (const auto &name : settingNames())
+    for (const auto &name : settingNames<CTopPRMSettings>())
         EXPECT_TRUE(planner.params().hasParam(name)) << name;
     EXPECT_TRUE(planner.params().setParam("kappa_p", "2.5"));
     EXPECT_DOUBLE_EQ(planner.settings().kappaP, 2.5);

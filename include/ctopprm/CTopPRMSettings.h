@@ -5,8 +5,7 @@
 /// one place: the planner's declareParam, the scene files, the command line
 /// and the benchmarks all read them from here.
 
-#include <string>
-#include <vector>
+#include <ctopprm/Settings.h>
 
 namespace ctopprm
 {
@@ -47,59 +46,37 @@ namespace ctopprm
         /// global generator at each solve. Range [0, 2^32 - 1].
         unsigned int seed{0};
 
-        /// Throws std::invalid_argument naming the first field out of range.
+        /// Throws std::invalid_argument naming the first field out of range,
+        /// or min_clusters above max_clusters.
         void validate() const;
+
+        /// Calls \p visit with a SettingField for every setting, in a fixed order.
+        template <typename Visitor> static void forEachField(Visitor &&visit)
+        {
+            using S = CTopPRMSettings;
+            visit(SettingField<S, unsigned int>{"samples", &S::samples, 3, 1e7, "50:50:10000",
+                                                "roadmap vertices, start and goal included"});
+            visit(SettingField<S, unsigned int>{"neighbours", &S::neighbours, 1, 1000, "1:1:50",
+                                                "nearest neighbours each sample tries to connect to"});
+            visit(SettingField<S, unsigned int>{"max_clusters", &S::maxClusters, 2, 1e5, "2:1:100",
+                                                "M, the most clusters"});
+            visit(SettingField<S, unsigned int>{"min_clusters", &S::minClusters, 2, 1e5, "2:1:100",
+                                                "clusters added even when all pairs are deformable"});
+            visit(SettingField<S, double>{"kappa_p", &S::kappaP, 1, 100, "1.:0.1:5.",
+                                          "path search length bound, times the shortest roadmap path"});
+            visit(SettingField<S, double>{"kappa_s", &S::kappaS, 1, 100, "1.:0.05:5.",
+                                          "prune paths longer than this times the shortest"});
+            visit(SettingField<S, double>{"ellipse_ratio", &S::ellipseRatio, 1.01, 1000, "1.05:0.05:10.",
+                                          "informed ellipsoid's major axis over the start-goal distance"});
+            visit(SettingField<S, double>{"uvd_resolution", &S::uvdResolution, 0, 1e6, "0.:0.01:1.",
+                                          "Delta d of the UVD check and shortening; 0 derives it"});
+            visit(SettingField<S, unsigned int>{"max_raw_paths", &S::maxRawPaths, 1, 1e6, "10:10:100000",
+                                                "path search stops after this many raw paths"});
+            visit(SettingField<S, unsigned int>{"sampling_attempts", &S::samplingAttempts, 1, 1e6, "1:1:1000",
+                                                "rejection-sampling draws per wanted vertex"});
+            visit(SettingField<S, unsigned int>{"seed", &S::seed, 0, 4294967295.0, "0:1:1000",
+                                                "seed of the planner's random numbers; 0 draws one"});
+        }
     };
 
-    /// Describes one field of CTopPRMSettings under its parameter name.
-    template <typename T> struct SettingField
-    {
-        const char *name; ///< parameter name (declareParam, scene files, --set)
-        T CTopPRMSettings::*member;
-        double min;
-        double max;
-        const char *rangeSuggestion; ///< OMPL's "lo:step:hi"
-        const char *description;
-    };
-
-    /// Calls \p visit with a SettingField for every setting, in a fixed order.
-    template <typename Visitor> void forEachSetting(Visitor &&visit)
-    {
-        using S = CTopPRMSettings;
-        visit(SettingField<unsigned int>{"samples", &S::samples, 3, 1e7, "50:50:10000",
-                                         "roadmap vertices, start and goal included"});
-        visit(SettingField<unsigned int>{"neighbours", &S::neighbours, 1, 1000, "1:1:50",
-                                         "nearest neighbours each sample tries to connect to"});
-        visit(SettingField<unsigned int>{"max_clusters", &S::maxClusters, 2, 1e5, "2:1:100", "M, the most clusters"});
-        visit(SettingField<unsigned int>{"min_clusters", &S::minClusters, 2, 1e5, "2:1:100",
-                                         "clusters added even when all pairs are deformable"});
-        visit(SettingField<double>{"kappa_p", &S::kappaP, 1, 100, "1.:0.1:5.",
-                                   "path search length bound, times the shortest roadmap path"});
-        visit(SettingField<double>{"kappa_s", &S::kappaS, 1, 100, "1.:0.05:5.",
-                                   "prune paths longer than this times the shortest"});
-        visit(SettingField<double>{"ellipse_ratio", &S::ellipseRatio, 1.01, 1000, "1.05:0.05:10.",
-                                   "informed ellipsoid's major axis over the start-goal distance"});
-        visit(SettingField<double>{"uvd_resolution", &S::uvdResolution, 0, 1e6, "0.:0.01:1.",
-                                   "Delta d of the UVD check and shortening; 0 derives it"});
-        visit(SettingField<unsigned int>{"max_raw_paths", &S::maxRawPaths, 1, 1e6, "10:10:100000",
-                                         "path search stops after this many raw paths"});
-        visit(SettingField<unsigned int>{"sampling_attempts", &S::samplingAttempts, 1, 1e6, "1:1:1000",
-                                         "rejection-sampling draws per wanted vertex"});
-        visit(SettingField<unsigned int>{"seed", &S::seed, 0, 4294967295.0, "0:1:1000",
-                                         "seed of the planner's random numbers; 0 draws one"});
-    }
-
-    /// Sets the field called \p name from its text \p value; throws
-    /// std::invalid_argument for an unknown name, a value that is not a
-    /// number of the field's type, or one out of range.
-    void setSetting(CTopPRMSettings &settings, const std::string &name, const std::string &value);
-
-    /// The value of the field called \p name as text; throws std::invalid_argument when unknown.
-    std::string getSetting(const CTopPRMSettings &settings, const std::string &name);
-
-    /// The parameter names of all settings, in forEachSetting's order.
-    std::vector<std::string> settingNames();
-
-    /// Throws std::invalid_argument naming \p field when \p value is not finite or is outside [min, max].
-    void checkSettingRange(const char *field, double value, double min, double max);
 } // namespace ctopprm
