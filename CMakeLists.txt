@@ -35,6 +35,13 @@ set(warnings -Wall -Wextra -Wpedantic -Wshadow)
 add_library(ctopprm
   src/CTopPRM.cpp
   src/MultiPathPlanner.cpp
+  src/VisibilityRoadmapPlanner.cpp
+  src/RaptorTopoPRM.cpp
+  src/PathDeformationPRM.cpp
+  src/VisibilityGraph.cpp
+  src/BlockingSpheresPRM.cpp
+  src/BlockingSpheres.cpp
+  src/VisibilityRules.cpp
   src/CTopPRMSettings.cpp
   src/Settings.cpp
   src/SeededSampler.cpp

@@ -6,6 +6,7 @@
 #include "ClusterGraph.h"
 #include "ConnectionPaths.h"
 #include "PathSearch.h"
+#include "PlannerDataExport.h"
 #include "Roadmap.h"
 #include "SeededSampler.h"
 #include "Stopwatch.h"
@@ -118,26 +119,11 @@ namespace ctopprm
             return;
         const auto &roadmap = run_->roadmap;
         const auto &clustering = run_->clustering;
-        auto tag = [&](Vertex v) { return v < clustering.cluster.size() ? clustering.cluster[v] : -1; };
-        for (Vertex v = 0; v < roadmap.vertexCount(); ++v)
-        {
-            const ompl::base::PlannerDataVertex vertex(roadmap.state(v), tag(v));
-            if (v == Roadmap::start)
-                data.addStartVertex(vertex);
-            else if (v == Roadmap::goal)
-                data.addGoalVertex(vertex);
-            else
-                data.addVertex(vertex);
-        }
         const auto &g = roadmap.graph();
-        for (const auto e : boost::make_iterator_range(boost::edges(g)))
-        {
-            const auto u = static_cast<unsigned int>(boost::source(e, g));
-            const auto v = static_cast<unsigned int>(boost::target(e, g));
-            const ompl::base::Cost cost(g[e].length);
-            data.addEdge(u, v, ompl::base::PlannerDataEdge(), cost);
-            data.addEdge(v, u, ompl::base::PlannerDataEdge(), cost);
-        }
+        addToPlannerData(
+            g, data, [&](Vertex v) { return roadmap.state(v); },
+            [&](Vertex v) { return v < clustering.cluster.size() ? clustering.cluster[v] : -1; },
+            [&](RoadmapGraph::edge_descriptor e) { return g[e].length; });
         std::vector<unsigned int> centroids(clustering.centroids.begin(), clustering.centroids.end());
         data.properties[property::centroidVertices] = formatIndexList(centroids);
         std::vector<unsigned int> clusterEdges;

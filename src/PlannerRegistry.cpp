@@ -1,6 +1,9 @@
 #include <ctopprm/PlannerRegistry.h>
 
+#include <ctopprm/BlockingSpheresPRM.h>
 #include <ctopprm/CTopPRM.h>
+#include <ctopprm/PathDeformationPRM.h>
+#include <ctopprm/RaptorTopoPRM.h>
 
 #include <ompl/geometric/planners/prm/LazyPRM.h>
 #include <ompl/geometric/planners/prm/LazyPRMstar.h>
@@ -27,6 +30,9 @@ namespace ctopprm
         {
             static const std::vector<std::pair<std::string, Factory>> planners{
                 {"CTopPRM", factory<CTopPRM>()},
+                {"RAPTOR", factory<RaptorTopoPRM>()},
+                {"BlockingSpheres", factory<BlockingSpheresPRM>()},
+                {"P-D-PRM", factory<PathDeformationPRM>()},
                 {"PRM", factory<ompl::geometric::PRM>()},
                 {"LazyPRM", factory<ompl::geometric::LazyPRM>()},
                 {"PRMstar", factory<ompl::geometric::PRMstar>()},

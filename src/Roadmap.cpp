@@ -6,8 +6,10 @@
 #include <ompl/util/Console.h>
 
 #include <boost/graph/dijkstra_shortest_paths.hpp>
+#include <boost/property_map/function_property_map.hpp>
 
 #include <algorithm>
+#include <limits>
 #include <set>
 
 namespace ctopprm
@@ -30,15 +32,21 @@ namespace ctopprm
         boost::add_edge(u, v, RoadmapEdge{si_->distance(state(u), state(v))}, graph_);
     }
 
-    std::optional<RoadmapPath> shortestPath(const Roadmap &roadmap, Vertex from, Vertex to)
+    std::optional<RoadmapPath> shortestPath(const Roadmap &roadmap, Vertex from, Vertex to,
+                                            const std::vector<bool> *blocked)
     {
         const auto &g = roadmap.graph();
         std::vector<Vertex> parent(boost::num_vertices(g));
         std::vector<double> distance(boost::num_vertices(g));
-        boost::dijkstra_shortest_paths(g, from,
-                                       boost::predecessor_map(parent.data())
-                                           .distance_map(distance.data())
-                                           .weight_map(boost::get(&RoadmapEdge::length, g)));
+        auto isBlocked = [&](Vertex v) { return blocked != nullptr && v != from && v != to && (*blocked)[v]; };
+        const auto weight =
+            boost::make_function_property_map<RoadmapGraph::edge_descriptor>([&](RoadmapGraph::edge_descriptor e) {
+                return isBlocked(boost::source(e, g)) || isBlocked(boost::target(e, g))
+                           ? std::numeric_limits<double>::infinity()
+                           : g[e].length;
+            });
+        boost::dijkstra_shortest_paths(
+            g, from, boost::predecessor_map(parent.data()).distance_map(distance.data()).weight_map(weight));
         if (to != from && parent[to] == to)
             return std::nullopt;
         RoadmapPath path;
@@ -74,14 +82,9 @@ namespace ctopprm
         const auto &si = roadmap_.spaceInformation();
         const Vertex first = roadmap_.vertexCount();
         ompl::base::State *candidate = si->allocState();
-        const unsigned long long maxDraws = static_cast<unsigned long long>(count) * settings_.samplingAttempts;
-        unsigned long long draws = 0;
-        while (roadmap_.vertexCount() - first < count && draws < maxDraws && !ptc)
-        {
-            ++draws;
-            if (sampler_.sample(candidate) && si->isValid(candidate))
-                neighbours_->index.add(roadmap_.addVertex(candidate));
-        }
+        while (roadmap_.vertexCount() - first < count &&
+               sampleValid(sampler_, *si, candidate, settings_.samplingAttempts, ptc))
+            neighbours_->index.add(roadmap_.addVertex(candidate));
         si->freeState(candidate);
 
         // Every vertex not yet joined tries its k nearest, so the first batch

@@ -63,7 +63,9 @@ namespace ctopprm
         std::vector<Vertex> vertices;
         double length{0.0};
     };
-    std::optional<RoadmapPath> shortestPath(const Roadmap &roadmap, Vertex from, Vertex to);
+    /// Vertices marked in \p blocked (when given) are left out, \p from and \p to excepted.
+    std::optional<RoadmapPath> shortestPath(const Roadmap &roadmap, Vertex from, Vertex to,
+                                            const std::vector<bool> *blocked = nullptr);
 
     /// The states of \p path as an OMPL path.
     ompl::geometric::PathGeometric toPath(const Roadmap &roadmap, const RoadmapPath &path);

@@ -102,4 +102,13 @@ namespace ctopprm
         }
         }
     }
+
+    bool sampleValid(SeededSampler &sampler, const ompl::base::SpaceInformation &si, ompl::base::State *out,
+                     unsigned int attempts, const ompl::base::PlannerTerminationCondition &ptc)
+    {
+        for (unsigned int i = 0; i < attempts && !ptc; ++i)
+            if (sampler.sample(out) && si.isValid(out))
+                return true;
+        return false;
+    }
 } // namespace ctopprm

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/StateSampler.h>
 #include <ompl/util/ProlateHyperspheroid.h>
@@ -41,4 +42,9 @@ namespace ctopprm
         ompl::base::StateSamplerPtr fallback_;
         std::shared_ptr<ompl::ProlateHyperspheroid> ellipsoid_;
     };
+
+    /// Draws until \p out is a valid state: at most \p attempts draws, and
+    /// none once \p ptc has fired. False when it gave up.
+    bool sampleValid(SeededSampler &sampler, const ompl::base::SpaceInformation &si, ompl::base::State *out,
+                     unsigned int attempts, const ompl::base::PlannerTerminationCondition &ptc);
 } // namespace ctopprm
