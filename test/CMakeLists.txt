@@ -12,6 +12,7 @@ add_executable(ctopprm_tests
   PathSearchTest.cpp
   PathShorteningTest.cpp
   PathFilteringTest.cpp
+  VisibilityRulesTest.cpp
   CTopPRMTest.cpp)
 target_include_directories(ctopprm_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ctopprm_tests PRIVATE ctopprm Boost::graph GTest::gtest_main)
@@ -26,6 +27,7 @@ add_executable(ctopprm_scene_tests
   scene/GateLabellerTest.cpp
   scene/PaperScenesTest.cpp
   scene/ScenePlanningTest.cpp
+  scene/ComparisonPlannersTest.cpp
   BenchmarkTest.cpp)
 target_include_directories(ctopprm_scene_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(ctopprm_scene_tests PRIVATE CTOPPRM_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")

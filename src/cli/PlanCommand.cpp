@@ -23,11 +23,8 @@ namespace ctopprm::cli
         void applyParameters(ompl::base::Planner &planner, const scene::Query &query,
                              const std::vector<std::string> &overrides)
         {
+            scene::applyQuerySettings(planner, query);
             auto &params = planner.params();
-            // The scene's settings are CTopPRM's; another planner takes those it shares.
-            for (const auto &name : query.explicitSettings)
-                if (params.hasParam(name))
-                    params.setParam(name, getSetting(query.settings, name));
             for (const auto &item : overrides)
             {
                 const auto eq = item.find('=');

@@ -9,6 +9,7 @@
 #include <ctopprm/scene/RobotPosition.h>
 #include <ctopprm/scene/Scene.h>
 
+#include <ompl/base/Planner.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/geometric/SimpleSetup.h>
 
@@ -43,4 +44,8 @@ namespace ctopprm::scene
 
     /// makeSimpleSetup() with the scene's own motion validator.
     ompl::geometric::SimpleSetupPtr makeSimpleSetup(const Scene &scene, const Query &query);
+
+    /// Gives \p planner the settings \p query names explicitly (they are
+    /// CTopPRM's; another planner gets those of the same name it declares).
+    void applyQuerySettings(ompl::base::Planner &planner, const Query &query);
 } // namespace ctopprm::scene

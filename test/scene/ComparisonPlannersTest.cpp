@@ -1,0 +1,145 @@
+// The paper's comparison methods on its scenes: the properties every
+// multi-path planner of the library owes its users, and the behaviour that
+// identifies each method.
+
+#include <ctopprm/BlockingSpheresPRM.h>
+#include <ctopprm/PathDeformationPRM.h>
+#include <ctopprm/PlannerRegistry.h>
+#include <ctopprm/RaptorTopoPRM.h>
+#include <ctopprm/scene/GateLabeller.h>
+#include <ctopprm/scene/SceneLoader.h>
+#include <ctopprm/scene/SceneSetup.h>
+
+#include "BlockingSpheres.h"
+#include "Deformation.h"
+#include "SeededSampler.h"
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/goals/GoalState.h>
+
+#include <gtest/gtest.h>
+
+using namespace ctopprm;
+namespace og = ompl::geometric;
+
+namespace
+{
+    std::string scenePath(const std::string &name)
+    {
+        return std::string(CTOPPRM_SCENES_DIR) + "/" + name + ".yaml";
+    }
+
+    const auto never = ompl::base::plannerNonTerminatingCondition();
+} // namespace
+
+TEST(ComparisonPlanners, ReturnValidDistinctSortedPathsWithinKappaS)
+{
+    for (const char *planner : {"RAPTOR", "BlockingSpheres", "P-D-PRM"})
+        for (const char *name : {"windows-1-3-1", "windows-0-3-0", "poles", "building"})
+        {
+            const auto scene = scene::loadScene(scenePath(name));
+            const auto &query = scene.defaultQuery();
+            for (unsigned int seed = 1; seed <= 2; ++seed)
+            {
+                SCOPED_TRACE(std::string(planner) + " " + name + " seed " + std::to_string(seed));
+                auto ss = scene::makeSimpleSetup(scene, query);
+                auto p = makePlanner(planner, ss->getSpaceInformation());
+                scene::applyQuerySettings(*p, query);
+                p->params().setParam("seed", std::to_string(seed));
+                ss->setPlanner(p);
+                ASSERT_EQ(ss->solve(30.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+                const scene::RobotPosition position{scene.dimension(), scene.planeHeight};
+                std::vector<og::PathGeometric> paths;
+                for (const auto &s : ss->getProblemDefinition()->getSolutions())
+                    paths.push_back(*s.path_->as<og::PathGeometric>());
+                std::set<std::string> labels;
+                for (std::size_t i = 0; i < paths.size(); ++i)
+                {
+                    const auto &path = paths[i];
+                    EXPECT_TRUE(path.check());
+                    EXPECT_TRUE(position(path.getState(0)).isApprox(query.start));
+                    EXPECT_TRUE(position(path.getState(static_cast<unsigned int>(path.getStateCount() - 1)))
+                                    .isApprox(query.goal));
+                    EXPECT_LE(path.length(), query.settings.kappaS * paths.front().length() + 1e-9);
+                    if (i > 0)
+                        EXPECT_LE(paths[i - 1].length(), path.length());
+                    for (std::size_t j = 0; j < i; ++j)
+                        EXPECT_FALSE(uvdDeformable(path, paths[j], scene.resolution, never));
+                    labels.insert(scene::labelText(scene::gateLabel(path, position, scene.gates)));
+                }
+                if (!scene.gates.empty())
+                    EXPECT_EQ(labels.size(), paths.size());
+            }
+        }
+}
+
+TEST(ComparisonPlanners, RaptorRoadmapIsGuardConnectorBipartiteWithGuardsHiddenFromEachOther)
+{
+    const auto scene = scene::loadScene(scenePath("poles"));
+    auto ss = scene::makeSimpleSetup(scene, scene.defaultQuery());
+    auto planner = std::make_shared<RaptorTopoPRM>(ss->getSpaceInformation());
+    planner->params().setParam("seed", "3");
+    ss->setPlanner(planner);
+    ASSERT_TRUE(ss->solve(30.0));
+    ompl::base::PlannerData data(ss->getSpaceInformation());
+    planner->getPlannerData(data);
+    const auto &si = *ss->getSpaceInformation();
+    std::vector<unsigned int> guards;
+    for (unsigned int v = 0; v < data.numVertices(); ++v)
+    {
+        if (data.getVertex(v).getTag() == 1)
+            guards.push_back(v);
+        std::vector<unsigned int> out;
+        data.getEdges(v, out);
+        for (unsigned int n : out)
+            EXPECT_NE(data.getVertex(v).getTag(), data.getVertex(n).getTag()) << "edge " << v << "-" << n;
+        if (data.getVertex(v).getTag() == 0)
+            EXPECT_EQ(out.size(), 2u) << "connector " << v;
+    }
+    ASSERT_GE(guards.size(), 3u);
+    for (std::size_t i = 0; i < guards.size(); ++i)
+        for (std::size_t j = i + 1; j < guards.size(); ++j)
+            EXPECT_FALSE(si.checkMotion(data.getVertex(guards[i]).getState(), data.getVertex(guards[j]).getState()));
+}
+
+TEST(ComparisonPlanners, BlockingTheFirstPathsNarrowestPointOpensTheOtherWindow)
+{
+    // windows 0-2-0: the shortest way is through B1; a blocking sphere at its
+    // narrowest point (in the window) leaves B2 for the next Dijkstra.
+    const auto scene = scene::loadScene(scenePath("windows-0-2-0"));
+    auto ss = scene::makeSimpleSetup(scene, scene.defaultQuery());
+    const auto si = ss->getSpaceInformation();
+    Roadmap roadmap(si);
+    SeededSampler sampler(si, 5);
+    const auto &pdef = *ss->getProblemDefinition();
+    ASSERT_TRUE(sampler.setInformed(
+        pdef.getStartState(0), pdef.getGoal()->as<ompl::base::GoalState>()->getState(),
+        3.0 * si->distance(pdef.getStartState(0), pdef.getGoal()->as<ompl::base::GoalState>()->getState())));
+    ASSERT_TRUE(buildConnectedRoadmap(roadmap, pdef.getStartState(0),
+                                      pdef.getGoal()->as<ompl::base::GoalState>()->getState(), sampler, {1000, 13, 100},
+                                      never));
+    std::vector<bool> blocked(roadmap.vertexCount(), false);
+    const auto checker = si->getStateValidityChecker();
+    const auto found = findBlockedPaths(
+        roadmap, [&](const ompl::base::State *s) { return checker->clearance(s); }, 30, blocked, never);
+    ASSERT_GE(found.size(), 2u);
+    const scene::RobotPosition position{2, scene.planeHeight};
+    auto label = [&](const RoadmapPath &p) {
+        return scene::labelText(scene::gateLabel(toPath(roadmap, p), position, scene.gates));
+    };
+    EXPECT_EQ(label(found[0].path), "B1");
+    const auto &b1 = scene.gates[0].region;
+    const auto centre = position(roadmap.state(found[0].centre));
+    EXPECT_NEAR(centre.x(), b1.center().x(), 2.5);
+    EXPECT_NEAR(centre.y(), b1.center().y(), 2.5);
+    bool otherWindow = false;
+    for (const auto &f : found)
+        otherWindow = otherWindow || label(f.path) == "B2";
+    EXPECT_TRUE(otherWindow);
+    for (const auto &p : splicePaths(roadmap, found, blocked, never))
+    {
+        EXPECT_TRUE(toPath(roadmap, p).check());
+        EXPECT_EQ(p.vertices.front(), Roadmap::start);
+        EXPECT_EQ(p.vertices.back(), Roadmap::goal);
+    }
+}
