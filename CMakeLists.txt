@@ -11,6 +11,7 @@ endif()
 option(BUILD_SHARED_LIBS "Build shared libraries" ON)
 option(CTOPPRM_BUILD_TESTS "Build the gtest suite" ON)
 option(CTOPPRM_BUILD_CLI "Build the ctopprm command line" ON)
+option(CTOPPRM_BUILD_BENCHMARKS "Build the benchmarks (needs the command line's libraries)" ON)
 option(CTOPPRM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 if(CTOPPRM_SANITIZE)
@@ -116,6 +117,10 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/ctopprmConfigVersio
   COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ctopprmConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/ctopprmConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ctopprm)
+
+if(CTOPPRM_BUILD_BENCHMARKS AND CTOPPRM_BUILD_CLI)
+  add_subdirectory(benchmarks)
+endif()
 
 if(CTOPPRM_BUILD_TESTS)
   enable_testing()

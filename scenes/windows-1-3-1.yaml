@@ -8,7 +8,7 @@ plane_height: 3.5
 bounds: {min: [-11.13, -15.6, 0.04], max: [15.91, 11.11, 8.12]}
 robot_radius: 0.3
 resolution: 0.1
-expected_classes: 3
+classes: ["A1 B2 C1", "A1 B1 C1", "A1 B3 C1"]  # by the length of each class's shortest path: pi_1 first
 settings: {samples: 500, neighbours: 13, ellipse_ratio: 3.0, min_clusters: 5, max_clusters: 9, kappa_p: 1.8, kappa_s: 1.5}
 obstacles:
   - {type: box, min: [-11.13, -15.6, 0.04], max: [15.91, 11.11, 0.114]}  # ground

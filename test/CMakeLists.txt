@@ -52,3 +52,11 @@ if(NOT CTOPPRM_SANITIZE)
             ${PROJECT_SOURCE_DIR}/scenes)
   set_tests_properties(Package.ConsumerBuildsAgainstTheInstalledPackage PROPERTIES TIMEOUT 300)
 endif()
+
+# Smoke runs of the benchmark tooling, so that it cannot rot.
+if(TARGET ctopprm_paper_tables)
+  add_test(NAME Benchmarks.PaperTablesSmoke
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/benchmark_smoke.sh $<TARGET_FILE:ctopprm_paper_tables>
+            $<TARGET_FILE:ctopprm_ompl_benchmark> $<TARGET_FILE:ctopprm_stage_benchmarks>)
+  set_tests_properties(Benchmarks.PaperTablesSmoke PROPERTIES TIMEOUT 600)
+endif()

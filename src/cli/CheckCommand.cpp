@@ -25,7 +25,7 @@ namespace ctopprm::cli
         out << "\n  queries: " << scene.queries.size() << "\n";
         for (const auto &q : scene.queries)
             out << "    " << q.name << ": (" << q.start.transpose() << ") -> (" << q.goal.transpose() << ")\n";
-        if (scene.expectedClasses)
-            out << "  expected classes: " << *scene.expectedClasses << "\n";
+        for (std::size_t i = 0; i < scene.classes.size(); ++i)
+            out << "  class pi_" << i + 1 << ": " << scene.classes[i] << "\n";
     }
 } // namespace ctopprm::cli

@@ -5,6 +5,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -203,7 +204,7 @@ namespace ctopprm::scene
                 if (!root.IsMap())
                     top.fail("a scene file must be a map");
                 top.expectMap({"name", "description", "space", "plane_height", "bounds", "robot_radius", "resolution",
-                               "motion_validator", "obstacles", "gates", "queries", "settings", "expected_classes"});
+                               "motion_validator", "obstacles", "gates", "queries", "settings", "classes"});
                 scene_.file = file_;
                 scene_.name = top["name"].string();
                 const auto space = top["space"];
@@ -221,13 +222,6 @@ namespace ctopprm::scene
                     scene_.resolution = top["resolution"].positive();
                 if (top.has("motion_validator"))
                     parseMotionValidator(top["motion_validator"]);
-                if (top.has("expected_classes"))
-                {
-                    const auto f = top["expected_classes"];
-                    scene_.expectedClasses = f.integer();
-                    if (*scene_.expectedClasses < 1)
-                        f.fail("must be at least 1");
-                }
                 if (top.has("settings"))
                     applySettings(top["settings"], defaults_, explicitDefaults_);
                 if (top.has("obstacles"))
@@ -238,6 +232,8 @@ namespace ctopprm::scene
                         parseGate(f);
                 for (const auto &f : top["queries"].items())
                     parseQuery(f);
+                if (top.has("classes"))
+                    parseClasses(top["classes"]);
                 if (scene_.queries.empty())
                     top["queries"].fail("needs at least one query");
                 return std::move(scene_);
@@ -433,6 +429,20 @@ namespace ctopprm::scene
                 if (!scene_.bounds.contains(p))
                     f.fail("outside the scene bounds");
                 return p;
+            }
+
+            void parseClasses(const Field &f)
+            {
+                for (const auto &item : f.items())
+                {
+                    std::istringstream words(item.string());
+                    std::string gate;
+                    while (words >> gate)
+                        if (std::none_of(scene_.gates.begin(), scene_.gates.end(),
+                                         [&](const Gate &g) { return g.name == gate; }))
+                            item.fail("no gate named '" + gate + "'");
+                    scene_.classes.push_back(item.string());
+                }
             }
 
             void parseQuery(const Field &f)

@@ -79,7 +79,12 @@ namespace ctopprm::scene
         setPoint(scene, query.start, start.get());
         setPoint(scene, query.goal, goal.get());
         setup->setStartAndGoalStates(start, goal);
-        setup->setOptimizationObjective(std::make_shared<ompl::base::PathLengthOptimizationObjective>(space.si));
+        // Any path satisfies it, so OMPL's planners stop at their first solution
+        // instead of using the whole time limit; CTopPRM reads it only to know
+        // that path length is what counts (informed sampling).
+        auto objective = std::make_shared<ompl::base::PathLengthOptimizationObjective>(space.si);
+        objective->setCostThreshold(objective->infiniteCost());
+        setup->setOptimizationObjective(objective);
         return setup;
     }
 

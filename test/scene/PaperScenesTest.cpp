@@ -50,14 +50,13 @@ TEST(PaperScenes, WindowsAreFreeAndWallsAreSolid)
         const CollisionWorld world(scene.obstacles);
         const double z = scene.planeHeight;
         const double r = scene.robotRadius;
-        ASSERT_TRUE(scene.expectedClasses) << map;
         int classes = 1;
         std::map<char, int> perWall;
         for (const auto &g : scene.gates)
             ++perWall[g.name[0]];
         for (const auto &[wall, windows] : perWall)
             classes *= windows;
-        EXPECT_EQ(classes, *scene.expectedClasses) << map;
+        EXPECT_EQ(classes, static_cast<int>(scene.classes.size())) << map;
         EXPECT_EQ(static_cast<int>(perWall.size()), wallsOf(map)) << map;
         for (const auto &g : scene.gates)
         {

@@ -115,7 +115,9 @@ TEST(ScenePlanning, FindsEveryWindowsClassInRepeatedRuns)
                 // times; they are distinct, but not one of the map's classes.
                 if (static_cast<std::size_t>(std::count(label.begin(), label.end(), ' ') + 1) == walls)
                     ++found[label];
-        EXPECT_EQ(static_cast<int>(found.size()), *scene.expectedClasses) << map;
+        EXPECT_EQ(found.size(), scene.classes.size()) << map;
+        for (const auto &label : scene.classes)
+            EXPECT_EQ(found.count(label), 1u) << map << " never found " << label;
         for (const auto &[label, count] : found)
             EXPECT_GE(count, 3) << map << " class " << label << " found in " << count << " of " << runs;
     }

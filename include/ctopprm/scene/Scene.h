@@ -104,8 +104,10 @@ namespace ctopprm::scene
         std::vector<Obstacle> obstacles;
         std::vector<Gate> gates;
         std::vector<Query> queries;
-        /// Ground-truth number of distinct classes, where the scene knows it.
-        std::optional<int> expectedClasses;
+        /// The scene's known classes as gate labels ("A1 B2 C1"), ordered by the
+        /// length of each class's shortest path (the paper's pi_1, pi_2, ...);
+        /// empty where the scene does not know them.
+        std::vector<std::string> classes;
         /// 1-based line of each key path ("queries[0].start") in the file, for messages.
         std::map<std::string, int> keyLines;
 

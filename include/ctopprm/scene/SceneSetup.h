@@ -38,7 +38,9 @@ namespace ctopprm::scene
     /// checkQuery() for every query of \p scene.
     void checkQueries(const Scene &scene, const CollisionWorld &world);
 
-    /// A SimpleSetup for \p query (one of \p scene's queries): start, goal and a path-length objective.
+    /// A SimpleSetup for \p query (one of \p scene's queries): start, goal and
+    /// a path-length objective that any path satisfies (so OMPL's planners
+    /// return their first solution).
     /// Throws SceneError when the query's start or goal is in collision.
     ompl::geometric::SimpleSetupPtr makeSimpleSetup(const Scene &scene, const Query &query, MotionCheck motionCheck);
 

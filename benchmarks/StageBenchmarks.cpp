@@ -1,0 +1,206 @@
+// Where the time goes: each stage of CTopPRM on windows 1-3-1 and the
+// building, and a single state and motion check of each validator.
+
+#include "CentroidSelection.h"
+#include "ClusterGraph.h"
+#include "ConnectionPaths.h"
+#include "Deformation.h"
+#include "PathFiltering.h"
+#include "PathSearch.h"
+#include "Roadmap.h"
+#include "SeededSampler.h"
+
+#include <ctopprm/scene/SceneLoader.h>
+#include <ctopprm/scene/SceneSetup.h>
+
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/util/Console.h>
+
+#include <benchmark/benchmark.h>
+
+#include <limits>
+#include <map>
+#include <memory>
+
+using namespace ctopprm;
+
+namespace
+{
+    const auto never = ompl::base::plannerNonTerminatingCondition();
+
+    /// Everything a stage needs, built once per scene: a roadmap, its
+    /// clustering, the cluster graph and the raw paths.
+    struct Stages
+    {
+        scene::Scene scene;
+        scene::SceneSpace space;
+        CTopPRMSettings settings;
+        double resolution;
+        std::unique_ptr<Roadmap> roadmap;
+        std::optional<RoadmapPath> shortest;
+        std::unique_ptr<ConnectionPaths> paths;
+        Clustering clustering;
+        ClusterGraph graph;
+        std::vector<ompl::geometric::PathGeometric> raw;
+        std::vector<ompl::geometric::PathGeometric> distinct;
+        ompl::base::State *start;
+        ompl::base::State *goal;
+
+        explicit Stages(const std::string &name)
+            : scene(scene::loadScene(std::string(CTOPPRM_SCENES_DIR) + "/" + name + ".yaml"))
+            , space(scene::makeSceneSpace(scene, scene::MotionCheck::SweptSphere))
+            , settings(scene.defaultQuery().settings)
+            , resolution(scene.resolution)
+        {
+            start = point(scene.defaultQuery().start);
+            goal = point(scene.defaultQuery().goal);
+            roadmap = build(1);
+            shortest = shortestPath(*roadmap, Roadmap::start, Roadmap::goal);
+            paths = std::make_unique<ConnectionPaths>(*roadmap, resolution);
+            clustering = refineClusters(*roadmap, *paths, {settings.minClusters, settings.maxClusters}, never);
+            graph = buildClusterGraph(clustering, findConnections(roadmap->graph(), clustering), *paths, never);
+            for (const auto &p : search())
+                raw.push_back(assemblePath(space.si, graph, p));
+            distinct = filterPaths(raw, {settings.kappaS, resolution}, never);
+        }
+        ~Stages()
+        {
+            space.si->freeState(start);
+            space.si->freeState(goal);
+        }
+
+        ompl::base::State *point(const Eigen::Vector3d &p) const
+        {
+            auto *s = space.si->allocState();
+            for (unsigned int i = 0; i < scene.dimension(); ++i)
+                s->as<ompl::base::RealVectorStateSpace::StateType>()->values[i] = p[i];
+            return s;
+        }
+
+        std::unique_ptr<Roadmap> build(unsigned int seed) const
+        {
+            auto r = std::make_unique<Roadmap>(space.si);
+            SeededSampler sampler(space.si, seed);
+            sampler.setInformed(start, goal, settings.ellipseRatio * space.si->distance(start, goal));
+            buildConnectedRoadmap(*r, start, goal, sampler,
+                                  {settings.samples, settings.neighbours, settings.samplingAttempts}, never);
+            return r;
+        }
+
+        std::vector<ClusterPath> search() const
+        {
+            return findClusterPaths(graph, Roadmap::start, Roadmap::goal, settings.kappaP * shortest->length,
+                                    settings.maxRawPaths, never);
+        }
+    };
+
+    Stages &stages(const std::string &name)
+    {
+        static std::map<std::string, std::unique_ptr<Stages>> cache;
+        auto &entry = cache[name];
+        if (!entry)
+            entry = std::make_unique<Stages>(name);
+        return *entry;
+    }
+
+    const char *sceneName(const benchmark::State &state)
+    {
+        return state.range(0) == 0 ? "windows-1-3-1" : "building";
+    }
+
+    void Roadmap_(benchmark::State &state)
+    {
+        auto &s = stages(sceneName(state));
+        unsigned int seed = 1;
+        for (auto _ : state)
+            benchmark::DoNotOptimize(s.build(seed++));
+    }
+
+    void Clustering_(benchmark::State &state)
+    {
+        auto &s = stages(sceneName(state));
+        for (auto _ : state)
+        {
+            ConnectionPaths fresh(*s.roadmap, s.resolution);
+            benchmark::DoNotOptimize(
+                refineClusters(*s.roadmap, fresh, {s.settings.minClusters, s.settings.maxClusters}, never));
+        }
+    }
+
+    void UVDCheck(benchmark::State &state)
+    {
+        auto &s = stages(sceneName(state));
+        if (s.distinct.size() < 2)
+        {
+            state.SkipWithError("fewer than two distinct paths");
+            return;
+        }
+        // Two distinct classes (blocked early, coarse to fine) and one path against itself (every segment).
+        const bool same = state.range(1) == 1;
+        const auto &a = s.distinct[0];
+        const auto &b = same ? s.distinct[0] : s.distinct[1];
+        for (auto _ : state)
+            benchmark::DoNotOptimize(uvdDeformable(a, b, s.resolution, never));
+    }
+
+    void PathSearch_(benchmark::State &state)
+    {
+        auto &s = stages(sceneName(state));
+        for (auto _ : state)
+            benchmark::DoNotOptimize(s.search());
+    }
+
+    void Filtering(benchmark::State &state)
+    {
+        auto &s = stages(sceneName(state));
+        for (auto _ : state)
+            benchmark::DoNotOptimize(filterPaths(s.raw, {s.settings.kappaS, s.resolution}, never));
+        state.counters["raw paths"] = static_cast<double>(s.raw.size());
+    }
+
+    void StateCheck(benchmark::State &state)
+    {
+        auto &s = stages(sceneName(state));
+        std::size_t i = 0;
+        const auto n = s.roadmap->vertexCount();
+        for (auto _ : state)
+            benchmark::DoNotOptimize(s.space.si->isValid(s.roadmap->state(i++ % n)));
+    }
+
+    void MotionCheck(benchmark::State &state)
+    {
+        auto &s = stages(sceneName(state));
+        const auto validator = state.range(1) == 0 ? scene::MotionCheck::SweptSphere : scene::MotionCheck::Discrete;
+        const auto space = scene::makeSceneSpace(s.scene, validator);
+        // The roadmap's own edges: typical lengths, all free, so each is checked in full.
+        std::vector<std::pair<const ompl::base::State *, const ompl::base::State *>> motions;
+        for (const auto e : boost::make_iterator_range(boost::edges(s.roadmap->graph())))
+            motions.emplace_back(s.roadmap->state(boost::source(e, s.roadmap->graph())),
+                                 s.roadmap->state(boost::target(e, s.roadmap->graph())));
+        std::size_t i = 0;
+        for (auto _ : state)
+        {
+            const auto &[a, b] = motions[i++ % motions.size()];
+            benchmark::DoNotOptimize(space.si->checkMotion(a, b));
+        }
+    }
+} // namespace
+
+BENCHMARK(Roadmap_)->Name("Roadmap")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(Clustering_)->Name("Clustering")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(UVDCheck)->ArgsProduct({{0, 1}, {0, 1}})->Unit(benchmark::kMicrosecond);
+BENCHMARK(PathSearch_)->Name("PathSearch")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(Filtering)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(StateCheck)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(MotionCheck)->ArgsProduct({{0, 1}, {0, 1}})->Unit(benchmark::kMicrosecond);
+
+int main(int argc, char **argv)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv))
+        return 1;
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}
