@@ -22,7 +22,8 @@ namespace ctopprm
             return false;
         const auto &si = *graph.spaceInformation();
         ompl::base::State *q = si.allocState();
-        for (unsigned int i = *used; i < wanted && sampleValid(sampler, si, q, settings_.samplingAttempts, ptc); ++i)
+        auto budget = static_cast<unsigned long long>(wanted - std::min(wanted, *used)) * settings_.samplingAttempts;
+        for (unsigned int i = *used; i < wanted && sampleValid(sampler, si, q, budget, ptc); ++i)
             insertUsefulCycleSample(graph, q, resolution, ptc);
         si.freeState(q);
         return true;

@@ -82,8 +82,8 @@ namespace ctopprm
         const auto &si = roadmap_.spaceInformation();
         const Vertex first = roadmap_.vertexCount();
         ompl::base::State *candidate = si->allocState();
-        while (roadmap_.vertexCount() - first < count &&
-               sampleValid(sampler_, *si, candidate, settings_.samplingAttempts, ptc))
+        auto budget = static_cast<unsigned long long>(count) * settings_.samplingAttempts;
+        while (roadmap_.vertexCount() - first < count && sampleValid(sampler_, *si, candidate, budget, ptc))
             neighbours_->index.add(roadmap_.addVertex(candidate));
         si->freeState(candidate);
 

@@ -45,6 +45,8 @@ namespace ctopprm
             return false;
         ellipsoid_ = std::make_shared<ompl::ProlateHyperspheroid>(n, a->values, b->values);
         ellipsoid_->setTransverseDiameter(maxLength);
+        sampleBounds_ =
+            space->as<ompl::base::RealVectorStateSpace>()->getBounds().getVolume() < ellipsoid_->getPhsMeasure();
         return true;
     }
 
@@ -104,11 +106,14 @@ namespace ctopprm
     }
 
     bool sampleValid(SeededSampler &sampler, const ompl::base::SpaceInformation &si, ompl::base::State *out,
-                     unsigned int attempts, const ompl::base::PlannerTerminationCondition &ptc)
+                     unsigned long long &budget, const ompl::base::PlannerTerminationCondition &ptc)
     {
-        for (unsigned int i = 0; i < attempts && !ptc; ++i)
+        while (budget > 0 && !ptc)
+        {
+            --budget;
             if (sampler.sample(out) && si.isValid(out))
                 return true;
+        }
         return false;
     }
 } // namespace ctopprm

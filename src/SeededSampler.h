@@ -30,7 +30,9 @@ namespace ctopprm
         bool setInformed(const ompl::base::State *start, const ompl::base::State *goal, double maxLength);
 
         /// Draws a state into \p out; false when an informed draw fell outside
-        /// the bounds (the caller counts it as a failed attempt).
+        /// the bounds or the ellipsoid (the caller counts it as a failed
+        /// attempt). Of the ellipsoid and the bounds, the smaller is sampled
+        /// and the other rejects, as OMPL's direct informed sampler does.
         bool sample(ompl::base::State *out);
 
     private:
@@ -41,10 +43,11 @@ namespace ctopprm
         bool repeatable_;
         ompl::base::StateSamplerPtr fallback_;
         std::shared_ptr<ompl::ProlateHyperspheroid> ellipsoid_;
+        bool sampleBounds_{false}; ///< the bounds are the smaller: draw in them, reject outside the ellipsoid
     };
 
-    /// Draws until \p out is a valid state: at most \p attempts draws, and
-    /// none once \p ptc has fired. False when it gave up.
+    /// Draws until \p out is a valid state, each draw taken from \p budget;
+    /// none once \p ptc has fired. False when the budget ran out first.
     bool sampleValid(SeededSampler &sampler, const ompl::base::SpaceInformation &si, ompl::base::State *out,
-                     unsigned int attempts, const ompl::base::PlannerTerminationCondition &ptc);
+                     unsigned long long &budget, const ompl::base::PlannerTerminationCondition &ptc);
 } // namespace ctopprm

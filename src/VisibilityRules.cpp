@@ -98,7 +98,8 @@ namespace ctopprm
         bool connected = false;
         for (unsigned int batch = firstBatch; !ptc; batch = nextBatch)
         {
-            for (unsigned int i = 0; i < batch && sampleValid(sampler, si, q, attempts, ptc); ++i, ++used)
+            auto budget = static_cast<unsigned long long>(batch) * attempts;
+            for (unsigned int i = 0; i < batch && sampleValid(sampler, si, q, budget, ptc); ++i, ++used)
                 insert(q);
             if ((connected = graph.connected(0, 1)))
                 break;
