@@ -82,8 +82,9 @@ namespace
             auto r = std::make_unique<Roadmap>(space.si);
             SeededSampler sampler(space.si, seed);
             sampler.setInformed(start, goal, settings.ellipseRatio * space.si->distance(start, goal));
+            PlannerStatistics stats;
             buildConnectedRoadmap(*r, start, goal, sampler,
-                                  {settings.samples, settings.neighbours, settings.samplingAttempts}, never);
+                                  {settings.samples, settings.neighbours, settings.samplingAttempts}, never, stats);
             return r;
         }
 

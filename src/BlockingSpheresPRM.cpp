@@ -39,29 +39,22 @@ namespace ctopprm
 
     ompl::base::PlannerStatus BlockingSpheresPRM::solve(const ompl::base::PlannerTerminationCondition &ptc)
     {
-        checkValidity();
         ompl::base::PlannerStatus failure;
-        if (!acquireQuery(ptc, failure))
+        if (!beginSolve(ptc, failure))
             return failure;
         run_ = std::make_unique<Run>(si_);
         auto &roadmap = run_->roadmap;
         const double resolution = resolveResolution(settings_.uvdResolution);
         PlannerStatistics stats;
-        publish(stats);
-
-        auto began = ompl::time::now();
         const auto sampler = makeSampler(settings_.seed, settings_.ellipseRatio);
         const auto shortest =
             buildConnectedRoadmap(roadmap, start(), goal(), *sampler,
-                                  {settings_.samples, settings_.neighbours, settings_.samplingAttempts}, ptc);
-        stats.roadmapVertices = roadmap.vertexCount();
-        stats.roadmapEdges = roadmap.edgeCount();
-        stats.roadmapMs = millisecondsSince(began);
+                                  {settings_.samples, settings_.neighbours, settings_.samplingAttempts}, ptc, stats);
         publish(stats);
         if (!shortest)
             return ompl::base::PlannerStatus::TIMEOUT;
 
-        began = ompl::time::now();
+        const auto began = ompl::time::now();
         run_->blocked.assign(roadmap.vertexCount(), false);
         const auto checker = si_->getStateValidityChecker();
         const auto found = findBlockedPaths(

@@ -62,24 +62,18 @@ namespace ctopprm
 
     ompl::base::PlannerStatus CTopPRM::solve(const ompl::base::PlannerTerminationCondition &ptc)
     {
-        checkValidity();
         ompl::base::PlannerStatus failure;
-        if (!acquireQuery(ptc, failure))
+        if (!beginSolve(ptc, failure))
             return failure;
         run_ = std::make_unique<Run>(si_);
         PlannerStatistics stats;
-        publish(stats);
 
         // Roadmap.
-        auto began = ompl::time::now();
         Roadmap &roadmap = run_->roadmap;
         const auto sampler = makeSampler(settings_.seed, settings_.ellipseRatio);
         const auto shortest =
             buildConnectedRoadmap(roadmap, start(), goal(), *sampler,
-                                  {settings_.samples, settings_.neighbours, settings_.samplingAttempts}, ptc);
-        stats.roadmapVertices = roadmap.vertexCount();
-        stats.roadmapEdges = roadmap.edgeCount();
-        stats.roadmapMs = millisecondsSince(began);
+                                  {settings_.samples, settings_.neighbours, settings_.samplingAttempts}, ptc, stats);
         publish(stats);
         if (!shortest)
         {
@@ -89,7 +83,7 @@ namespace ctopprm
         }
 
         // Clusters and the cluster graph.
-        began = ompl::time::now();
+        auto began = ompl::time::now();
         ConnectionPaths connectionPaths(roadmap, resolution_);
         run_->clustering =
             refineClusters(roadmap, connectionPaths, {settings_.minClusters, settings_.maxClusters}, ptc);

@@ -76,9 +76,10 @@ namespace ctopprm
             }
     }
 
-    bool MultiPathPlanner::acquireQuery(const ompl::base::PlannerTerminationCondition &ptc,
-                                        ompl::base::PlannerStatus &failure)
+    bool MultiPathPlanner::beginSolve(const ompl::base::PlannerTerminationCondition &ptc,
+                                      ompl::base::PlannerStatus &failure)
     {
+        checkValidity();
         // The query is read from the ProblemDefinition at every solve, so a new
         // start or goal is used even without clearQuery().
         auto *goal = dynamic_cast<ompl::base::GoalSampleableRegion *>(pdef_->getGoal().get());
@@ -120,6 +121,7 @@ namespace ctopprm
         }
         releaseRun();
         paths_.clear();
+        publish({});
         return true;
     }
 

@@ -1,6 +1,7 @@
 #include "Roadmap.h"
 
 #include "SeededSampler.h"
+#include "Stopwatch.h"
 
 #include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
 #include <ompl/util/Console.h>
@@ -120,18 +121,25 @@ namespace ctopprm
     std::optional<RoadmapPath> buildConnectedRoadmap(Roadmap &roadmap, const ompl::base::State *start,
                                                      const ompl::base::State *goal, SeededSampler &sampler,
                                                      const RoadmapSettings &settings,
-                                                     const ompl::base::PlannerTerminationCondition &ptc)
+                                                     const ompl::base::PlannerTerminationCondition &ptc,
+                                                     PlannerStatistics &stats)
     {
+        const auto began = ompl::time::now();
         roadmap.addVertex(start);
         roadmap.addVertex(goal);
         RoadmapBuilder builder(roadmap, sampler, settings);
-        for (unsigned int batch = settings.samples - 2; !ptc; batch = settings.samples)
+        std::optional<RoadmapPath> shortest;
+        for (unsigned int batch = settings.samples - 2; !ptc && !shortest; batch = settings.samples)
         {
             builder.grow(batch, ptc);
-            if (auto shortest = shortestPath(roadmap, Roadmap::start, Roadmap::goal))
-                return shortest;
-            OMPL_DEBUG("roadmap: start and goal not connected with %zu vertices; growing it", roadmap.vertexCount());
+            shortest = shortestPath(roadmap, Roadmap::start, Roadmap::goal);
+            if (!shortest)
+                OMPL_DEBUG("roadmap: start and goal not connected with %zu vertices; growing it",
+                           roadmap.vertexCount());
         }
-        return std::nullopt;
+        stats.roadmapVertices = roadmap.vertexCount();
+        stats.roadmapEdges = roadmap.edgeCount();
+        stats.roadmapMs = millisecondsSince(began);
+        return shortest;
     }
 } // namespace ctopprm

@@ -4,6 +4,8 @@
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/geometric/PathGeometric.h>
 
+#include <ctopprm/MultiPathPlanner.h>
+
 #include <boost/graph/adjacency_list.hpp>
 
 #include <optional>
@@ -106,8 +108,10 @@ namespace ctopprm
     /// (vertex 0), \p goal (vertex 1) and samples - 2 samples, grown by
     /// `samples` more vertices at a time until start and goal are connected.
     /// Returns the shortest path, or nothing when \p ptc fired first.
+    /// Its size and time go into \p stats.
     std::optional<RoadmapPath> buildConnectedRoadmap(Roadmap &roadmap, const ompl::base::State *start,
                                                      const ompl::base::State *goal, SeededSampler &sampler,
                                                      const RoadmapSettings &settings,
-                                                     const ompl::base::PlannerTerminationCondition &ptc);
+                                                     const ompl::base::PlannerTerminationCondition &ptc,
+                                                     PlannerStatistics &stats);
 } // namespace ctopprm

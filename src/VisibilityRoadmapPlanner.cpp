@@ -32,14 +32,12 @@ namespace ctopprm
 
     ompl::base::PlannerStatus VisibilityRoadmapPlanner::solve(const ompl::base::PlannerTerminationCondition &ptc)
     {
-        checkValidity();
         ompl::base::PlannerStatus failure;
-        if (!acquireQuery(ptc, failure))
+        if (!beginSolve(ptc, failure))
             return failure;
         graph_ = std::make_unique<VisibilityGraph>(si_, start(), goal());
         const double resolution = resolveResolution(settings_.uvdResolution);
         PlannerStatistics stats;
-        publish(stats);
 
         auto began = ompl::time::now();
         const auto sampler = makeSampler(settings_.seed, settings_.ellipseRatio);

@@ -76,8 +76,10 @@ namespace ctopprm
             });
         }
 
-        /// Reads the start and the goal; false with \p failure set when one is missing or invalid.
-        bool acquireQuery(const ompl::base::PlannerTerminationCondition &ptc, ompl::base::PlannerStatus &failure);
+        /// The first steps of every solve: checks the planner is set up, reads the
+        /// start and the goal and resets the statistics; false with \p failure set
+        /// when the start or the goal is missing or invalid.
+        bool beginSolve(const ompl::base::PlannerTerminationCondition &ptc, ompl::base::PlannerStatus &failure);
         const ompl::base::State *start() const { return start_; }
         const ompl::base::State *goal() const { return goal_; }
 

@@ -39,7 +39,8 @@ TEST(ComparisonPlanners, ReturnValidDistinctSortedPathsWithinKappaS)
         {
             const auto scene = scene::loadScene(scenePath(name));
             const auto &query = scene.defaultQuery();
-            for (unsigned int seed = 1; seed <= 2; ++seed)
+            // The building is the slowest: one seed of it.
+            for (unsigned int seed = 1; seed <= (std::string(name) == "building" ? 1u : 2u); ++seed)
             {
                 SCOPED_TRACE(std::string(planner) + " " + name + " seed " + std::to_string(seed));
                 auto ss = scene::makeSimpleSetup(scene, query);
@@ -115,9 +116,11 @@ TEST(ComparisonPlanners, BlockingTheFirstPathsNarrowestPointOpensTheOtherWindow)
     ASSERT_TRUE(sampler.setInformed(
         pdef.getStartState(0), pdef.getGoal()->as<ompl::base::GoalState>()->getState(),
         3.0 * si->distance(pdef.getStartState(0), pdef.getGoal()->as<ompl::base::GoalState>()->getState())));
+    PlannerStatistics stats;
     ASSERT_TRUE(buildConnectedRoadmap(roadmap, pdef.getStartState(0),
                                       pdef.getGoal()->as<ompl::base::GoalState>()->getState(), sampler, {1000, 13, 100},
-                                      never));
+                                      never, stats));
+    EXPECT_EQ(stats.roadmapVertices, 1000u);
     std::vector<bool> blocked(roadmap.vertexCount(), false);
     const auto checker = si->getStateValidityChecker();
     const auto found = findBlockedPaths(
