@@ -65,6 +65,8 @@ namespace ctopprm
         ompl::base::PlannerStatus failure;
         if (!beginSolve(ptc, failure))
             return failure;
+        // Again here: a parameter set after setup() must count too.
+        resolution_ = resolveResolution(settings_.uvdResolution);
         run_ = std::make_unique<Run>(si_);
         PlannerStatistics stats;
 

@@ -56,7 +56,8 @@ namespace ctopprm
         void setSettings(const CTopPRMSettings &settings);
 
         /// The UVD and shortening resolution in use: uvd_resolution, or the
-        /// space's validity-checking resolution when that is 0. Set by setup().
+        /// space's validity-checking resolution when that is 0. Set by setup()
+        /// and by each solve().
         double resolution() const { return resolution_; }
 
     private:
