@@ -9,7 +9,9 @@
 #include <fcl/geometry/shape/sphere.h>
 #include <fcl/math/bv/OBBRSS.h>
 
+#include <algorithm>
 #include <limits>
+#include <map>
 
 namespace ctopprm::scene
 {
@@ -63,6 +65,37 @@ namespace ctopprm::scene
             }
         };
 
+        /// Every edge shared by exactly two triangles: the mesh encloses a volume.
+        bool watertight(const Mesh &m)
+        {
+            std::map<std::pair<int, int>, int> edges;
+            for (const auto &t : m.triangles)
+                for (int i = 0; i < 3; ++i)
+                    ++edges[std::minmax(t[static_cast<std::size_t>(i)], t[static_cast<std::size_t>((i + 1) % 3)])];
+            return std::all_of(edges.begin(), edges.end(), [](const auto &e) { return e.second == 2; });
+        }
+
+        /// Whether the ray from \p origin along \p direction crosses triangle \p t (Moller-Trumbore).
+        bool crosses(const Eigen::Vector3d &origin, const Eigen::Vector3d &direction,
+                     const std::array<Eigen::Vector3d, 3> &t)
+        {
+            const Eigen::Vector3d e1 = t[1] - t[0];
+            const Eigen::Vector3d e2 = t[2] - t[0];
+            const Eigen::Vector3d p = direction.cross(e2);
+            const double det = e1.dot(p);
+            if (std::abs(det) < 1e-14)
+                return false;
+            const Eigen::Vector3d s = origin - t[0];
+            const double u = s.dot(p) / det;
+            if (u < 0.0 || u > 1.0)
+                return false;
+            const Eigen::Vector3d q = s.cross(e1);
+            const double v = direction.dot(q) / det;
+            if (v < 0.0 || u + v > 1.0)
+                return false;
+            return e2.dot(q) / det > 0.0;
+        }
+
         bool collides(const fcl::BroadPhaseCollisionManagerd &manager, fcl::CollisionObjectd &query)
         {
             fcl::DefaultCollisionData<double> data;
@@ -75,7 +108,23 @@ namespace ctopprm::scene
         : manager_(std::make_unique<fcl::DynamicAABBTreeCollisionManagerd>())
     {
         for (const auto &o : obstacles)
+        {
             objects_.push_back(std::visit(ObjectMaker{}, o));
+            const auto *mesh = std::get_if<Mesh>(&o);
+            if (mesh == nullptr || !watertight(*mesh))
+                continue;
+            SolidMesh solid{{mesh->vertices.front(), mesh->vertices.front()}, {}};
+            for (const auto &v : mesh->vertices)
+            {
+                solid.bounds.min = solid.bounds.min.cwiseMin(v);
+                solid.bounds.max = solid.bounds.max.cwiseMax(v);
+            }
+            for (const auto &t : mesh->triangles)
+                solid.triangles.push_back({mesh->vertices[static_cast<std::size_t>(t[0])],
+                                           mesh->vertices[static_cast<std::size_t>(t[1])],
+                                           mesh->vertices[static_cast<std::size_t>(t[2])]});
+            solids_.push_back(std::move(solid));
+        }
         std::vector<fcl::CollisionObjectd *> raw;
         for (auto &o : objects_)
             raw.push_back(o.get());
@@ -85,8 +134,27 @@ namespace ctopprm::scene
 
     CollisionWorld::~CollisionWorld() = default;
 
+    bool CollisionWorld::insideSolidMesh(const Eigen::Vector3d &point) const
+    {
+        // Parity of the crossings of a ray in a direction no axis-aligned face or edge shares.
+        const Eigen::Vector3d direction = Eigen::Vector3d(1.0, 0.3713, 0.1234).normalized();
+        for (const auto &solid : solids_)
+        {
+            if (!solid.bounds.contains(point))
+                continue;
+            std::size_t crossings = 0;
+            for (const auto &t : solid.triangles)
+                crossings += crosses(point, direction, t) ? 1 : 0;
+            if (crossings % 2 == 1)
+                return true;
+        }
+        return false;
+    }
+
     bool CollisionWorld::sphereFree(const Eigen::Vector3d &center, double radius) const
     {
+        if (insideSolidMesh(center))
+            return false;
         fcl::CollisionObjectd query(std::make_shared<fcl::Sphered>(radius), translation(center));
         query.computeAABB();
         return !collides(*manager_, query);
@@ -94,6 +162,9 @@ namespace ctopprm::scene
 
     bool CollisionWorld::capsuleFree(const Eigen::Vector3d &a, const Eigen::Vector3d &b, double radius) const
     {
+        // A segment that touches no surface is inside a solid mesh all along or not at all.
+        if (insideSolidMesh(a) || insideSolidMesh(b))
+            return false;
         const Eigen::Vector3d axis = b - a;
         const double length = axis.norm();
         if (length < 1e-12)
@@ -109,6 +180,8 @@ namespace ctopprm::scene
     {
         if (objects_.empty())
             return std::numeric_limits<double>::infinity();
+        if (insideSolidMesh(point))
+            return 0.0;
         // Unsigned distance only: Debian's FCL aborts on signed distance
         // against meshes, and inside an obstacle 0 is all a caller needs.
         fcl::CollisionObjectd query(std::make_shared<fcl::Sphered>(1e-9), translation(point));

@@ -58,3 +58,21 @@ TEST(CollisionWorld, DistanceToTheNearestObstacle)
     EXPECT_DOUBLE_EQ(w.distance({2.5, 0, 1}), 0.0);
     EXPECT_EQ(CollisionWorld({}).distance({0, 0, 0}), std::numeric_limits<double>::infinity());
 }
+
+TEST(CollisionWorld, AWatertightMeshIsSolidInside)
+{
+    const auto w = world();
+    // (10.2, 0.2, 0.2) is inside the tetrahedron, more than 0.2 from each face.
+    EXPECT_TRUE(w.insideSolidMesh({10.2, 0.2, 0.2}));
+    EXPECT_FALSE(w.sphereFree({10.2, 0.2, 0.2}, 0.05));
+    EXPECT_FALSE(w.capsuleFree({10.2, 0.2, 0.2}, {10.25, 0.2, 0.2}, 0.05));
+    EXPECT_DOUBLE_EQ(w.distance({10.2, 0.2, 0.2}), 0.0);
+    EXPECT_FALSE(w.insideSolidMesh({11, 1, 1}));
+    // One triangle encloses nothing: only its surface counts.
+    Mesh sheet;
+    sheet.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+    sheet.triangles = {{0, 1, 2}};
+    const CollisionWorld open({sheet});
+    EXPECT_FALSE(open.insideSolidMesh({0.2, 0.2, -0.5}));
+    EXPECT_TRUE(open.sphereFree({0.2, 0.2, -0.5}, 0.1));
+}

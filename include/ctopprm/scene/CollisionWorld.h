@@ -22,7 +22,10 @@ namespace ctopprm::scene
     class CollisionWorld
     {
     public:
-        /// Builds FCL objects for every obstacle; every Obstacle alternative is supported.
+        /// Builds FCL objects for every obstacle; every Obstacle alternative is
+        /// supported. A watertight mesh (every edge shared by two triangles) is
+        /// solid: a point inside it is in collision even where no triangle is
+        /// near, which FCL's surface model alone would call free.
         explicit CollisionWorld(const std::vector<Obstacle> &obstacles);
         ~CollisionWorld();
         CollisionWorld(const CollisionWorld &) = delete;
@@ -41,7 +44,16 @@ namespace ctopprm::scene
 
         std::size_t obstacleCount() const { return objects_.size(); }
 
+        /// True when \p point is inside a watertight mesh.
+        bool insideSolidMesh(const Eigen::Vector3d &point) const;
+
     private:
+        struct SolidMesh
+        {
+            AlignedBox bounds;
+            std::vector<std::array<Eigen::Vector3d, 3>> triangles;
+        };
+        std::vector<SolidMesh> solids_;
         std::vector<std::unique_ptr<fcl::CollisionObject<double>>> objects_;
         std::unique_ptr<fcl::BroadPhaseCollisionManager<double>> manager_;
     };
