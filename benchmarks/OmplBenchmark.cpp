@@ -63,7 +63,7 @@ int main(int argc, char **argv)
                     scene::applyQuerySettings(*p, query);
                     benchmark.addPlanner(p);
                 }
-                const scene::RobotPosition position{scene.dimension(), scene.planeHeight};
+                const scene::RobotPosition position = scene.robotPosition();
                 benchmark.setPostRunEvent([&](const ompl::base::PlannerPtr &,
                                               ompl::tools::Benchmark::RunProperties &run) {
                     std::set<std::string> classes;

@@ -111,7 +111,7 @@ namespace
             run.multiPath = true;
             run.stats = multi->statistics();
         }
-        const scene::RobotPosition position{e.scene.dimension(), e.scene.planeHeight};
+        const scene::RobotPosition position = e.scene.robotPosition();
         if (status == ompl::base::PlannerStatus::EXACT_SOLUTION)
             for (const auto &s : ss->getProblemDefinition()->getSolutions())
             {

@@ -13,18 +13,23 @@ namespace ctopprm
     ConnectionPaths::path(const Clustering &clustering, const ClusterBridge &bridge,
                           const ompl::base::PlannerTerminationCondition &ptc)
     {
-        auto vertices = bridgePath(clustering, bridge);
+        return shortened(bridgePath(clustering, bridge), ptc);
+    }
+
+    std::shared_ptr<const ompl::geometric::PathGeometric>
+    ConnectionPaths::shortened(const std::vector<Vertex> &vertices, const ompl::base::PlannerTerminationCondition &ptc)
+    {
         const auto found = paths_.find(vertices);
         if (found != paths_.end())
             return found->second;
         ompl::geometric::PathGeometric raw(roadmap_.spaceInformation());
         for (Vertex v : vertices)
             raw.append(roadmap_.state(v));
-        auto shortened = std::make_shared<const ompl::geometric::PathGeometric>(shortenPath(raw, resolution_, ptc));
+        auto result = std::make_shared<const ompl::geometric::PathGeometric>(shortenPath(raw, resolution_, ptc));
         // An interrupted shortening is valid but unfinished: do not remember it.
         if (!ptc)
-            paths_.emplace(std::move(vertices), shortened);
-        return shortened;
+            paths_.emplace(vertices, result);
+        return result;
     }
 
     bool ConnectionPaths::deformable(const Clustering &clustering, const Connection &connection,
@@ -37,8 +42,8 @@ namespace ctopprm
         const auto found = deformable_.find(key);
         if (found != deformable_.end())
             return found->second;
-        const auto shortest = path(clustering, connection.shortest, ptc);
-        const auto longest = path(clustering, connection.longest, ptc);
+        const auto shortest = shortened(key.first, ptc);
+        const auto longest = shortened(key.second, ptc);
         const bool answer = uvdDeformable(*shortest, *longest, resolution_, ptc);
         ++checks_;
         if (!ptc)

@@ -34,6 +34,10 @@ namespace ctopprm
         std::size_t checks() const { return checks_; }
 
     private:
+        /// The path through \p vertices, shortened, from the cache when it is there.
+        std::shared_ptr<const ompl::geometric::PathGeometric>
+        shortened(const std::vector<Vertex> &vertices, const ompl::base::PlannerTerminationCondition &ptc);
+
         const Roadmap &roadmap_;
         double resolution_;
         std::map<std::vector<Vertex>, std::shared_ptr<const ompl::geometric::PathGeometric>> paths_;

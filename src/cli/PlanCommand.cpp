@@ -104,7 +104,7 @@ namespace ctopprm::cli
         result.status = status.asString();
         result.solved = status == ompl::base::PlannerStatus::EXACT_SOLUTION;
         result.planningTime = setup->getLastPlanComputationTime();
-        const scene::RobotPosition position{scene.dimension(), scene.planeHeight};
+        const scene::RobotPosition position = scene.robotPosition();
         if (result.solved)
             for (const auto &solution : setup->getProblemDefinition()->getSolutions())
                 if (!solution.approximate_)

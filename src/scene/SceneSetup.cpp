@@ -35,7 +35,7 @@ namespace ctopprm::scene
 
         SceneSpace result;
         result.world = std::make_shared<CollisionWorld>(scene.obstacles);
-        result.position = RobotPosition{dim, scene.planeHeight};
+        result.position = scene.robotPosition();
         result.si = std::make_shared<ompl::base::SpaceInformation>(space);
         result.si->setStateValidityChecker(
             std::make_shared<SceneValidityChecker>(result.si, result.world, scene.robotRadius, result.position));

@@ -49,7 +49,7 @@ TEST(ComparisonPlanners, ReturnValidDistinctSortedPathsWithinKappaS)
                 p->params().setParam("seed", std::to_string(seed));
                 ss->setPlanner(p);
                 ASSERT_EQ(ss->solve(30.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
-                const scene::RobotPosition position{scene.dimension(), scene.planeHeight};
+                const scene::RobotPosition position = scene.robotPosition();
                 std::vector<og::PathGeometric> paths;
                 for (const auto &s : ss->getProblemDefinition()->getSolutions())
                     paths.push_back(*s.path_->as<og::PathGeometric>());
@@ -126,7 +126,7 @@ TEST(ComparisonPlanners, BlockingTheFirstPathsNarrowestPointOpensTheOtherWindow)
     const auto found = findBlockedPaths(
         roadmap, [&](const ompl::base::State *s) { return checker->clearance(s); }, 30, blocked, never);
     ASSERT_GE(found.size(), 2u);
-    const scene::RobotPosition position{2, scene.planeHeight};
+    const scene::RobotPosition position = scene.robotPosition();
     auto label = [&](const RoadmapPath &p) {
         return scene::labelText(scene::gateLabel(toPath(roadmap, p), position, scene.gates));
     };

@@ -44,7 +44,7 @@ namespace
         ss->setPlanner(planner);
         EXPECT_EQ(ss->solve(30.0), ompl::base::PlannerStatus::EXACT_SOLUTION) << scene.name << " " << query.name;
         Outcome out;
-        const scene::RobotPosition position{scene.dimension(), scene.planeHeight};
+        const scene::RobotPosition position = scene.robotPosition();
         for (const auto &s : ss->getProblemDefinition()->getSolutions())
         {
             out.paths.push_back(*s.path_->as<og::PathGeometric>());
@@ -57,7 +57,7 @@ namespace
                                    double resolution)
     {
         ASSERT_FALSE(out.paths.empty());
-        const scene::RobotPosition position{scene.dimension(), scene.planeHeight};
+        const scene::RobotPosition position = scene.robotPosition();
         const auto never = ompl::base::plannerNonTerminatingCondition();
         for (std::size_t i = 0; i < out.paths.size(); ++i)
         {

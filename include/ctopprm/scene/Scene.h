@@ -7,6 +7,7 @@
 /// SceneSetup.h.
 
 #include <ctopprm/CTopPRMSettings.h>
+#include <ctopprm/scene/RobotPosition.h>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -116,6 +117,8 @@ namespace ctopprm::scene
 
         /// Dimension of the planning space: 2 when planar, 3 otherwise.
         unsigned int dimension() const { return planar ? 2u : 3u; }
+        /// Where the robot's centre is for a state of this scene's space.
+        RobotPosition robotPosition() const { return {dimension(), planeHeight}; }
         /// The query named \p name; throws std::invalid_argument listing the names when absent.
         const Query &query(const std::string &name) const;
         /// The first query, the default of the command line.
