@@ -34,30 +34,34 @@ set(warnings -Wall -Wextra -Wpedantic -Wshadow)
 
 # The planners: OMPL, Boost.Graph and Eigen only.
 add_library(ctopprm
-  src/CTopPRM.cpp
+  # the public API: the planners' base, settings, statistics and registry
   src/MultiPathPlanner.cpp
-  src/VisibilityRoadmapPlanner.cpp
-  src/RaptorTopoPRM.cpp
-  src/PathDeformationPRM.cpp
-  src/VisibilityGraph.cpp
-  src/BlockingSpheresPRM.cpp
-  src/BlockingSpheres.cpp
-  src/VisibilityRules.cpp
-  src/CTopPRMSettings.cpp
-  src/Settings.cpp
-  src/SeededSampler.cpp
-  src/Roadmap.cpp
-  src/Clustering.cpp
-  src/CentroidSelection.cpp
-  src/ConnectionPaths.cpp
-  src/ClusterGraph.cpp
-  src/PathSearch.cpp
-  src/PathSampling.cpp
-  src/PathShortening.cpp
-  src/Deformation.cpp
-  src/PathFiltering.cpp
+  src/PlannerSettings.cpp
+  src/PlannerRegistry.cpp
   src/PlannerDataProperties.cpp
-  src/PlannerRegistry.cpp)
+  src/CTopPRM.cpp
+  src/CTopPRMSettings.cpp
+  # the stages every planner shares: sampling, roadmap, search, filtering
+  src/pipeline/SeededSampler.cpp
+  src/pipeline/Roadmap.cpp
+  src/pipeline/PathGraph.cpp
+  src/pipeline/PathSampling.cpp
+  src/pipeline/PathShortening.cpp
+  src/pipeline/Deformation.cpp
+  src/pipeline/PathFiltering.cpp
+  # CTopPRM's own stages
+  src/clustering/Clustering.cpp
+  src/clustering/CentroidSelection.cpp
+  src/clustering/ConnectionPaths.cpp
+  src/clustering/ClusterGraph.cpp
+  # the paper's comparison methods
+  src/comparison/BlockingSpheresPRM.cpp
+  src/comparison/BlockingSpheres.cpp
+  src/comparison/VisibilityRoadmapPlanner.cpp
+  src/comparison/VisibilityGraph.cpp
+  src/comparison/VisibilityRules.cpp
+  src/comparison/RaptorTopoPRM.cpp
+  src/comparison/PathDeformationPRM.cpp)
 add_library(ctopprm::ctopprm ALIAS ctopprm)
 target_include_directories(ctopprm
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>

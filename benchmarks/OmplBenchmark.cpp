@@ -60,7 +60,7 @@ int main(int argc, char **argv)
                 for (const auto &planner : planners)
                 {
                     auto p = makePlanner(planner, ss->getSpaceInformation());
-                    scene::applyQuerySettings(*p, query);
+                    applySettings(*p, query.settings, OtherSettings::skip);
                     benchmark.addPlanner(p);
                 }
                 const scene::RobotPosition position = scene.robotPosition();

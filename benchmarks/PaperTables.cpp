@@ -83,15 +83,15 @@ namespace
         const auto &query = e.scene.queries[e.query];
         auto ss = scene::makeSimpleSetup(e.scene, query, motionCheck(validator));
         auto planner = makePlanner(plannerName, ss->getSpaceInformation());
-        scene::applyQuerySettings(*planner, query);
-        auto &params = planner->params();
-        if (params.hasParam("seed"))
-            params.setParam("seed", std::to_string(seed));
+        NamedSettings settings = query.settings;
+        settings.emplace_back("seed", std::to_string(seed));
         // Counting classes needs a kappa_s that admits every class of the map.
-        if (e.family == "windows" && params.hasParam("kappa_s"))
-            params.setParam("kappa_s", std::to_string(options.windowsKappaS));
-        if (samples > 0 && params.hasParam("samples"))
-            params.setParam("samples", std::to_string(samples));
+        if (e.family == "windows")
+            settings.emplace_back("kappa_s", formatNumber(options.windowsKappaS));
+        if (samples > 0)
+            settings.emplace_back("samples", std::to_string(samples));
+        applySettings(*planner, settings, OtherSettings::skip);
+        auto &params = planner->params();
         ss->setPlanner(planner);
         ss->setup();
         Run run;
@@ -131,10 +131,10 @@ namespace
                          {"validator", r.validator}, {"seed", r.seed},   {"samples", r.samples},
                          {"status", r.status},       {"time_ms", r.ms},  {"paths", paths}};
         if (r.multiPath)
-            j["stages_ms"] = {{"roadmap", r.stats.roadmapMs},
-                              {"clustering", r.stats.clusteringMs},
-                              {"path_search", r.stats.pathSearchMs},
-                              {"filtering", r.stats.filteringMs}};
+            j["stages_ms"] = {{"roadmap", r.stats[Statistic::roadmapMs]},
+                              {"clustering", r.stats[Statistic::clusteringMs]},
+                              {"path_search", r.stats[Statistic::pathSearchMs]},
+                              {"filtering", r.stats[Statistic::filteringMs]}};
         return j;
     }
 

@@ -1,14 +1,14 @@
 // Where the time goes: each stage of CTopPRM on windows 1-3-1 and the
 // building, and a single state and motion check of each validator.
 
-#include "CentroidSelection.h"
-#include "ClusterGraph.h"
-#include "ConnectionPaths.h"
-#include "Deformation.h"
-#include "PathFiltering.h"
-#include "PathSearch.h"
-#include "Roadmap.h"
-#include "SeededSampler.h"
+#include "clustering/CentroidSelection.h"
+#include "clustering/ClusterGraph.h"
+#include "clustering/ConnectionPaths.h"
+#include "pipeline/Deformation.h"
+#include "pipeline/PathFiltering.h"
+#include "pipeline/PathGraph.h"
+#include "pipeline/Roadmap.h"
+#include "pipeline/SeededSampler.h"
 
 #include <ctopprm/scene/SceneLoader.h>
 #include <ctopprm/scene/SceneSetup.h>
@@ -36,11 +36,12 @@ namespace
         scene::SceneSpace space;
         CTopPRMSettings settings;
         double resolution;
+        PlannerStatistics statistics;
         std::unique_ptr<Roadmap> roadmap;
         std::optional<RoadmapPath> shortest;
         std::unique_ptr<ConnectionPaths> paths;
         Clustering clustering;
-        ClusterGraph graph;
+        PathGraph graph;
         std::vector<ompl::geometric::PathGeometric> raw;
         std::vector<ompl::geometric::PathGeometric> distinct;
         ompl::base::State *start;
@@ -49,19 +50,20 @@ namespace
         explicit Stages(const std::string &name)
             : scene(scene::loadScene(std::string(CTOPPRM_SCENES_DIR) + "/" + name + ".yaml"))
             , space(scene::makeSceneSpace(scene, scene::MotionCheck::SweptSphere))
-            , settings(scene.defaultQuery().settings)
+            , settings(querySettings(scene))
             , resolution(scene.resolution)
         {
             start = point(scene.defaultQuery().start);
             goal = point(scene.defaultQuery().goal);
             roadmap = build(1);
-            shortest = shortestPath(*roadmap, Roadmap::start, Roadmap::goal);
-            paths = std::make_unique<ConnectionPaths>(*roadmap, resolution);
-            clustering = refineClusters(*roadmap, *paths, {settings.minClusters, settings.maxClusters}, never);
-            graph = buildClusterGraph(clustering, findConnections(roadmap->graph(), clustering), *paths, never);
+            shortest = shortestPath(*roadmap, roadmap->start(), roadmap->goal());
+            paths = std::make_unique<ConnectionPaths>(*roadmap, resolution, statistics);
+            clustering = refineClusters(*roadmap, *paths, refinementSettings(settings), never);
+            graph =
+                buildClusterGraph(*roadmap, clustering, findConnections(roadmap->graph(), clustering), *paths, never);
             for (const auto &p : search())
                 raw.push_back(assemblePath(space.si, graph, p));
-            distinct = filterPaths(raw, {settings.kappaS, resolution}, never);
+            distinct = filterPaths(raw, filterSettings(), never, statistics);
         }
         ~Stages()
         {
@@ -79,19 +81,31 @@ namespace
 
         std::unique_ptr<Roadmap> build(unsigned int seed) const
         {
-            auto r = std::make_unique<Roadmap>(space.si);
+            auto r = std::make_unique<Roadmap>(space.si, start, goal);
             SeededSampler sampler(space.si, seed);
             sampler.setInformed(start, goal, settings.ellipseRatio * space.si->distance(start, goal));
-            PlannerStatistics stats;
-            buildConnectedRoadmap(*r, start, goal, sampler,
-                                  {settings.samples, settings.neighbours, settings.samplingAttempts}, never, stats);
+            buildConnectedRoadmap(*r, sampler, roadmapSettings(settings), never);
             return r;
         }
 
-        std::vector<ClusterPath> search() const
+        std::vector<GraphPath> search() const
         {
-            return findClusterPaths(graph, Roadmap::start, Roadmap::goal, settings.kappaP * shortest->length,
-                                    settings.maxRawPaths, never);
+            return findSimplePaths(graph, settings.kappaP * shortest->length, settings.maxRawPaths, never);
+        }
+
+        FilterSettings filterSettings() const
+        {
+            FilterSettings filter;
+            filter.kappaS = settings.kappaS;
+            filter.uvdResolution = resolution;
+            return filter;
+        }
+
+        static CTopPRMSettings querySettings(const scene::Scene &scene)
+        {
+            CTopPRMSettings s;
+            setKnownSettings(s, scene.defaultQuery().settings);
+            return s;
         }
     };
 
@@ -122,9 +136,8 @@ namespace
         auto &s = stages(sceneName(state));
         for (auto _ : state)
         {
-            ConnectionPaths fresh(*s.roadmap, s.resolution);
-            benchmark::DoNotOptimize(
-                refineClusters(*s.roadmap, fresh, {s.settings.minClusters, s.settings.maxClusters}, never));
+            ConnectionPaths fresh(*s.roadmap, s.resolution, s.statistics);
+            benchmark::DoNotOptimize(refineClusters(*s.roadmap, fresh, refinementSettings(s.settings), never));
         }
     }
 
@@ -155,7 +168,7 @@ namespace
     {
         auto &s = stages(sceneName(state));
         for (auto _ : state)
-            benchmark::DoNotOptimize(filterPaths(s.raw, {s.settings.kappaS, s.resolution}, never));
+            benchmark::DoNotOptimize(filterPaths(s.raw, s.filterSettings(), never, s.statistics));
         state.counters["raw paths"] = static_cast<double>(s.raw.size());
     }
 

@@ -1,16 +1,54 @@
 #include <ctopprm/MultiPathPlanner.h>
 
-#include "PathFiltering.h"
-#include "PathShortening.h"
-#include "SeededSampler.h"
-#include "Stopwatch.h"
+#include "pipeline/PathFiltering.h"
+#include "pipeline/PathShortening.h"
+#include "pipeline/SeededSampler.h"
+#include "pipeline/StageTimer.h"
 
+#include <ompl/base/GenericParam.h>
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/util/Exception.h>
 
 namespace ctopprm
 {
-    MultiPathPlanner::MultiPathPlanner(const ompl::base::SpaceInformationPtr &si, const std::string &name)
+    namespace
+    {
+        /// An OMPL parameter read by ctopprm's strict parser: OMPL's own
+        /// SpecificParam reads "5e2" as 5 and "-1" as 4294967295.
+        class StrictParam : public ompl::base::GenericParam
+        {
+        public:
+            StrictParam(const std::string &name, std::string planner, std::function<void(const std::string &)> set,
+                        std::function<std::string()> get)
+                : GenericParam(name), planner_(std::move(planner)), set_(std::move(set)), get_(std::move(get))
+            {}
+
+            bool setValue(const std::string &value) override
+            {
+                try
+                {
+                    set_(value);
+                    return true;
+                }
+                catch (const std::invalid_argument &e)
+                {
+                    OMPL_ERROR("%s: %s", planner_.c_str(), e.what());
+                    return false;
+                }
+            }
+
+            std::string getValue() const override { return get_(); }
+
+        private:
+            std::string planner_;
+            std::function<void(const std::string &)> set_;
+            std::function<std::string()> get_;
+        };
+    } // namespace
+
+    MultiPathPlanner::MultiPathPlanner(const ompl::base::SpaceInformationPtr &si, const std::string &name,
+                                       bool clusters)
         : ompl::base::Planner(si, name)
     {
         specs_.recognizedGoal = ompl::base::GOAL_SAMPLEABLE_REGION;
@@ -18,6 +56,10 @@ namespace ctopprm
         specs_.optimizingPaths = false;
         specs_.multithreaded = false;
         specs_.directed = false;
+        for (const auto &info : statisticTable)
+            if (clusters || !info.clusteringOnly)
+                addPlannerProgressProperty(info.property,
+                                           [this, id = info.id] { return formatNumber(statistics_[id]); });
     }
 
     MultiPathPlanner::~MultiPathPlanner()
@@ -28,27 +70,31 @@ namespace ctopprm
                 si_->freeState(*s);
     }
 
-    void MultiPathPlanner::addStatisticsProperties(bool clusterStages)
+    void MultiPathPlanner::declareSetting(const std::string &name, const std::string &suggestion,
+                                          std::function<void(const std::string &)> set,
+                                          std::function<std::string()> get)
     {
-        auto count = [this](const char *name, const std::atomic<std::size_t> &value) {
-            addPlannerProgressProperty(std::string(name) + " INTEGER",
-                                       [&value] { return std::to_string(value.load()); });
-        };
-        auto real = [this](const char *name, const std::atomic<double> &value) {
-            addPlannerProgressProperty(std::string(name) + " REAL", [&value] { return ompl::toString(value.load()); });
-        };
-        count("roadmap vertices", roadmapVertices_);
-        count("roadmap edges", roadmapEdges_);
-        count("uvd checks", uvdChecks_);
-        count("raw paths", rawPaths_);
-        count("distinct paths", distinctPaths_);
-        real("roadmap time ms", roadmapMs_);
-        real("path search time ms", pathSearchMs_);
-        real("filtering time ms", filteringMs_);
-        if (!clusterStages)
-            return;
-        count("clusters", clusters_);
-        real("clustering time ms", clusteringMs_);
+        auto param = std::make_shared<StrictParam>(name, getName(), std::move(set), std::move(get));
+        param->setRangeSuggestion(suggestion);
+        params().add(param);
+    }
+
+    void MultiPathPlanner::setup()
+    {
+        Planner::setup();
+        checkSettings("setup");
+    }
+
+    void MultiPathPlanner::checkSettings(const char *caller) const
+    {
+        try
+        {
+            validateSettings();
+        }
+        catch (const std::invalid_argument &e)
+        {
+            throw ompl::Exception(getName() + "::" + caller, e.what());
+        }
     }
 
     void MultiPathPlanner::clear()
@@ -67,7 +113,6 @@ namespace ctopprm
     void MultiPathPlanner::release()
     {
         releaseRun();
-        paths_.clear();
         for (auto **s : {&start_, &goal_})
             if (*s != nullptr)
             {
@@ -76,18 +121,23 @@ namespace ctopprm
             }
     }
 
-    bool MultiPathPlanner::beginSolve(const ompl::base::PlannerTerminationCondition &ptc,
-                                      ompl::base::PlannerStatus &failure)
+    void MultiPathPlanner::prepareSearch(const SolveContext &) {}
+
+    std::optional<ompl::geometric::PathGeometric> MultiPathPlanner::roadmapPath() const
     {
-        checkValidity();
+        return std::nullopt;
+    }
+
+    std::optional<ompl::base::PlannerStatus>
+    MultiPathPlanner::readQuery(const ompl::base::PlannerTerminationCondition &ptc)
+    {
         // The query is read from the ProblemDefinition at every solve, so a new
         // start or goal is used even without clearQuery().
         auto *goal = dynamic_cast<ompl::base::GoalSampleableRegion *>(pdef_->getGoal().get());
         if (goal == nullptr)
         {
             OMPL_ERROR("%s: the goal must be a GoalSampleableRegion (a GoalState, for instance)", getName().c_str());
-            failure = ompl::base::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
-            return false;
+            return ompl::base::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
         }
         if (start_ == nullptr)
             start_ = si_->allocState();
@@ -103,8 +153,7 @@ namespace ctopprm
         if (!haveStart)
         {
             OMPL_ERROR("%s: no valid start state", getName().c_str());
-            failure = ompl::base::PlannerStatus::INVALID_START;
-            return false;
+            return ompl::base::PlannerStatus::INVALID_START;
         }
         bool haveGoal = false;
         const unsigned int tries = std::min(100u, goal->maxSampleCount());
@@ -116,88 +165,95 @@ namespace ctopprm
         if (!haveGoal)
         {
             OMPL_ERROR("%s: no valid goal state", getName().c_str());
-            failure = ompl::base::PlannerStatus::INVALID_GOAL;
-            return false;
+            return ompl::base::PlannerStatus::INVALID_GOAL;
         }
-        releaseRun();
-        paths_.clear();
-        publish({});
-        return true;
+        return std::nullopt;
     }
 
-    std::unique_ptr<SeededSampler> MultiPathPlanner::makeSampler(unsigned int seed, double ellipseRatio) const
+    std::unique_ptr<SeededSampler> MultiPathPlanner::makeSampler() const
     {
-        auto sampler = std::make_unique<SeededSampler>(si_, seed != 0 ? seed : ompl::RNG().getLocalSeed());
+        const auto &shared = sharedSettings();
+        auto sampler =
+            std::make_unique<SeededSampler>(si_, shared.seed != 0 ? shared.seed : ompl::RNG().getLocalSeed());
         if (!sampler->repeatable())
             OMPL_WARN("%s: OMPL's own sampler draws the samples of this state space; runs will not repeat for a seed",
                       getName().c_str());
         const auto &objective = pdef_->getOptimizationObjective();
         const bool pathLength =
             !objective || dynamic_cast<const ompl::base::PathLengthOptimizationObjective *>(objective.get());
-        if (pathLength && !sampler->setInformed(start_, goal_, ellipseRatio * si_->distance(start_, goal_)))
+        if (pathLength && !sampler->setInformed(start_, goal_, shared.ellipseRatio * si_->distance(start_, goal_)))
             OMPL_DEBUG("%s: uniform sampling (the informed ellipsoid needs an R^n space)", getName().c_str());
         return sampler;
     }
 
-    double MultiPathPlanner::resolveResolution(double uvdResolution) const
+    double MultiPathPlanner::resolveUvdResolution() const
     {
-        return uvdResolution > 0.0 ? uvdResolution
-                                   : si_->getStateValidityCheckingResolution() * si_->getMaximumExtent();
+        const double requested = sharedSettings().uvdResolution;
+        return requested > 0.0 ? requested : si_->getStateValidityCheckingResolution() * si_->getMaximumExtent();
     }
 
-    ompl::base::PlannerStatus MultiPathPlanner::finish(std::vector<ompl::geometric::PathGeometric> raw, double kappaS,
-                                                       double resolution,
-                                                       const std::optional<ompl::geometric::PathGeometric> &fallback,
-                                                       const ompl::base::PlannerTerminationCondition &ptc,
-                                                       PlannerStatistics &stats)
+    ompl::base::PlannerStatus MultiPathPlanner::solve(const ompl::base::PlannerTerminationCondition &ptc)
     {
-        const auto began = ompl::time::now();
-        stats.rawPaths = raw.size();
-        paths_ = filterPaths(std::move(raw), {kappaS, resolution}, ptc);
-        if (paths_.empty() && fallback)
+        checkValidity();
+        // A parameter set after setup() must be checked too.
+        checkSettings("solve");
+        if (const auto failure = readQuery(ptc))
+            return *failure;
+        releaseRun();
+        statistics_.reset();
+        const auto sampler = makeSampler();
+        const SolveContext context{start_, goal_, *sampler, resolveUvdResolution(), ptc, statistics_};
+
+        bool connected = false;
         {
-            OMPL_INFORM("%s: no distinct path finished; returning the roadmap's shortest path", getName().c_str());
-            paths_.push_back(ptc ? *fallback : shortenPath(*fallback, resolution, ptc));
+            StageTimer timer(statistics_, Statistic::roadmapMs);
+            connected = buildRoadmap(context);
         }
-        stats.distinctPaths = paths_.size();
-        stats.filteringMs = millisecondsSince(began);
-        publish(stats);
-        if (paths_.empty())
+        if (!connected)
+        {
+            OMPL_INFORM("%s: no path in a roadmap of %.0f vertices before the time ran out", getName().c_str(),
+                        statistics_[Statistic::roadmapVertices]);
             return ompl::base::PlannerStatus::TIMEOUT;
-        for (const auto &p : paths_)
-            pdef_->addSolutionPath(std::make_shared<ompl::geometric::PathGeometric>(p), false, 0.0, getName());
-        OMPL_INFORM("%s: %zu distinct paths of %zu candidates, roadmap of %zu vertices", getName().c_str(),
-                    stats.distinctPaths, stats.rawPaths, stats.roadmapVertices);
+        }
+        {
+            StageTimer timer(statistics_, Statistic::clusteringMs);
+            prepareSearch(context);
+        }
+        std::vector<ompl::geometric::PathGeometric> raw;
+        {
+            StageTimer timer(statistics_, Statistic::pathSearchMs);
+            raw = findRawPaths(context);
+        }
+        auto fallback = roadmapPath();
+        if (!fallback && !raw.empty())
+            fallback = raw.front();
+        addSolutions(std::move(raw), std::move(fallback), context.uvdResolution, ptc);
+        if (statistics_[Statistic::distinctPaths] == 0)
+            return ompl::base::PlannerStatus::TIMEOUT;
+        OMPL_INFORM("%s: %.0f distinct paths of %.0f candidates, roadmap of %.0f vertices", getName().c_str(),
+                    statistics_[Statistic::distinctPaths], statistics_[Statistic::rawPaths],
+                    statistics_[Statistic::roadmapVertices]);
         return ompl::base::PlannerStatus::EXACT_SOLUTION;
     }
 
-    void MultiPathPlanner::publish(const PlannerStatistics &s)
+    void MultiPathPlanner::addSolutions(std::vector<ompl::geometric::PathGeometric> raw,
+                                        std::optional<ompl::geometric::PathGeometric> fallback, double uvdResolution,
+                                        const ompl::base::PlannerTerminationCondition &ptc)
     {
-        roadmapVertices_ = s.roadmapVertices;
-        roadmapEdges_ = s.roadmapEdges;
-        clusters_ = s.clusters;
-        uvdChecks_ = s.uvdChecks;
-        rawPaths_ = s.rawPaths;
-        distinctPaths_ = s.distinctPaths;
-        roadmapMs_ = s.roadmapMs;
-        clusteringMs_ = s.clusteringMs;
-        pathSearchMs_ = s.pathSearchMs;
-        filteringMs_ = s.filteringMs;
-    }
-
-    PlannerStatistics MultiPathPlanner::statistics() const
-    {
-        PlannerStatistics s;
-        s.roadmapVertices = roadmapVertices_;
-        s.roadmapEdges = roadmapEdges_;
-        s.clusters = clusters_;
-        s.uvdChecks = uvdChecks_;
-        s.rawPaths = rawPaths_;
-        s.distinctPaths = distinctPaths_;
-        s.roadmapMs = roadmapMs_;
-        s.clusteringMs = clusteringMs_;
-        s.pathSearchMs = pathSearchMs_;
-        s.filteringMs = filteringMs_;
-        return s;
+        StageTimer timer(statistics_, Statistic::filteringMs);
+        statistics_.set(Statistic::rawPaths, static_cast<double>(raw.size()));
+        FilterSettings filter;
+        filter.kappaS = sharedSettings().kappaS;
+        filter.uvdResolution = uvdResolution;
+        auto paths = filterPaths(std::move(raw), filter, ptc, statistics_);
+        if (paths.empty() && fallback)
+        {
+            OMPL_INFORM("%s: no distinct path finished; returning a roadmap path", getName().c_str());
+            paths.push_back(ptc ? *fallback : shortenPath(*fallback, uvdResolution, ptc));
+        }
+        statistics_.set(Statistic::distinctPaths, static_cast<double>(paths.size()));
+        for (auto &p : paths)
+            pdef_->addSolutionPath(std::make_shared<ompl::geometric::PathGeometric>(std::move(p)), false, 0.0,
+                                   getName());
     }
 } // namespace ctopprm

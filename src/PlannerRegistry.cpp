@@ -1,9 +1,9 @@
 #include <ctopprm/PlannerRegistry.h>
 
-#include <ctopprm/BlockingSpheresPRM.h>
 #include <ctopprm/CTopPRM.h>
-#include <ctopprm/PathDeformationPRM.h>
-#include <ctopprm/RaptorTopoPRM.h>
+#include <ctopprm/comparison/BlockingSpheresPRM.h>
+#include <ctopprm/comparison/PathDeformationPRM.h>
+#include <ctopprm/comparison/RaptorTopoPRM.h>
 
 #include <ompl/geometric/planners/prm/LazyPRM.h>
 #include <ompl/geometric/planners/prm/LazyPRMstar.h>
@@ -41,6 +41,20 @@ namespace ctopprm
             };
             return planners;
         }
+
+        /// Whether S has setting \p name; throws when \p value is not valid for it.
+        template <typename S> bool checkValueFor(const std::string &name, const std::string &value)
+        {
+            return visitSetting<S>(name, [&](const auto &field) { parseSetting(field, value); });
+        }
+
+        /// Applies the settings S has to S's defaults and validates them together.
+        template <typename S> void checkCombinationFor(const NamedSettings &named)
+        {
+            S settings;
+            setKnownSettings(settings, named);
+            settings.validate();
+        }
     } // namespace
 
     std::vector<std::string> plannerNames()
@@ -61,5 +75,42 @@ namespace ctopprm
             known += (known.empty() ? "" : ", ") + plannerName;
         }
         throw std::invalid_argument("makePlanner: unknown planner '" + name + "' (known: " + known + ")");
+    }
+
+    void applySettings(ompl::base::Planner &planner, const NamedSettings &named, OtherSettings others)
+    {
+        auto *multiPath = dynamic_cast<MultiPathPlanner *>(&planner);
+        auto &params = planner.params();
+        for (const auto &[name, value] : named)
+        {
+            if (multiPath != nullptr && multiPath->hasSetting(name))
+                multiPath->setSetting(name, value);
+            else if (multiPath == nullptr && params.hasParam(name))
+            {
+                if (!params.setParam(name, value))
+                    throw std::invalid_argument("setting " + name + ": planner " + planner.getName() + " refused '" +
+                                                value + "'");
+            }
+            else if (others == OtherSettings::refuse)
+                throw std::invalid_argument("planner " + planner.getName() + " has no setting '" + name + "'");
+        }
+    }
+
+    void checkSetting(const std::string &name, const std::string &value)
+    {
+        const bool known = checkValueFor<CTopPRMSettings>(name, value) |
+                           checkValueFor<BlockingSpheresSettings>(name, value) |
+                           checkValueFor<VisibilityPRMSettings>(name, value);
+        if (!known)
+            throw std::invalid_argument("unknown setting '" + name + "'");
+    }
+
+    void checkSettings(const NamedSettings &named)
+    {
+        for (const auto &[name, value] : named)
+            checkSetting(name, value);
+        checkCombinationFor<CTopPRMSettings>(named);
+        checkCombinationFor<BlockingSpheresSettings>(named);
+        checkCombinationFor<VisibilityPRMSettings>(named);
     }
 } // namespace ctopprm

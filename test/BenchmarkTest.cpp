@@ -3,6 +3,7 @@
 // the SQLite database Planner Arena reads.
 
 #include <ctopprm/CTopPRM.h>
+#include <ctopprm/PlannerRegistry.h>
 #include <ctopprm/scene/SceneLoader.h>
 #include <ctopprm/scene/SceneSetup.h>
 
@@ -24,7 +25,7 @@ TEST(Benchmark, CTopPRMNextToPRMInOMPLsBenchmarkMakesAPlannerArenaDatabase)
     auto ss = ctopprm::scene::makeSimpleSetup(scene, scene.defaultQuery());
     ompl::tools::Benchmark benchmark(*ss, "windows-0-2-0");
     auto ctopprm = std::make_shared<ctopprm::CTopPRM>(ss->getSpaceInformation());
-    ctopprm->setSettings(scene.defaultQuery().settings);
+    ctopprm::applySettings(*ctopprm, scene.defaultQuery().settings, ctopprm::OtherSettings::skip);
     benchmark.addPlanner(ctopprm);
     benchmark.addPlanner(std::make_shared<ompl::geometric::PRM>(ss->getSpaceInformation()));
     ompl::tools::Benchmark::Request request(0.5, 4096.0, 2, 0.05, false, true, false);

@@ -1,8 +1,8 @@
 #include <ctopprm/CTopPRM.h>
 #include <ctopprm/PlannerDataProperties.h>
 
-#include "Deformation.h"
 #include "TestWorlds.h"
+#include "pipeline/Deformation.h"
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/goals/GoalRegion.h>
@@ -80,7 +80,7 @@ namespace
                 EXPECT_LE(paths[i - 1].length(), paths[i].length());
             EXPECT_LE(paths[i].length(), kappaS * paths[0].length() + 1e-9);
             for (std::size_t j = 0; j < i; ++j)
-                EXPECT_FALSE(uvdDeformable(paths[i], paths[j], 0.05, ob::plannerNonTerminatingCondition()))
+                EXPECT_EQ(uvdDeformable(paths[i], paths[j], 0.05, ob::plannerNonTerminatingCondition()), false)
                     << "paths " << j << " and " << i;
         }
         EXPECT_DOUBLE_EQ(ss.getSolutionPath().length(), paths[0].length());
@@ -212,23 +212,24 @@ TEST(CTopPRM, PlannerDataHoldsTheClusteredRoadmapAndTheClusterGraph)
     ss->getPlanner()->getPlannerData(data);
     const auto &planner = *ss->getPlanner()->as<CTopPRM>();
     const auto stats = planner.statistics();
-    EXPECT_EQ(data.numVertices(), stats.roadmapVertices);
-    EXPECT_EQ(data.numEdges(), 2 * stats.roadmapEdges);
+    EXPECT_EQ(data.numVertices(), stats[Statistic::roadmapVertices]);
+    EXPECT_EQ(data.numEdges(), 2 * stats[Statistic::roadmapEdges]);
     EXPECT_EQ(data.numStartVertices(), 1u);
     EXPECT_EQ(data.numGoalVertices(), 1u);
     const auto centroids = parseIndexList(data.properties, property::centroidVertices);
-    ASSERT_EQ(centroids.size(), stats.clusters);
-    EXPECT_GE(stats.clusters, planner.settings().minClusters);
-    EXPECT_LE(stats.clusters, planner.settings().maxClusters);
+    ASSERT_EQ(centroids.size(), stats[Statistic::clusters]);
+    EXPECT_GE(stats[Statistic::clusters], planner.settings().minClusters);
+    EXPECT_LE(stats[Statistic::clusters], planner.settings().maxClusters);
     for (std::size_t c = 0; c < centroids.size(); ++c)
         EXPECT_EQ(data.getVertex(centroids[c]).getTag(), static_cast<int>(c));
     for (unsigned int v = 0; v < data.numVertices(); ++v)
-        EXPECT_LT(data.getVertex(v).getTag(), static_cast<int>(stats.clusters));
+        EXPECT_LT(data.getVertex(v).getTag(), static_cast<int>(stats[Statistic::clusters]));
     const auto edges = parseIndexList(data.properties, property::clusterGraphEdges);
     EXPECT_EQ(edges.size() % 2, 0u);
-    EXPECT_GE(edges.size() / 2, stats.clusters - 1);
-    EXPECT_EQ(data.properties.at("distinct paths INTEGER"), std::to_string(stats.distinctPaths));
-    EXPECT_GT(stats.roadmapMs, 0.0);
+    EXPECT_GE(edges.size() / 2, stats[Statistic::clusters] - 1);
+    EXPECT_EQ(std::stod(data.properties.at("distinct paths INTEGER")), stats[Statistic::distinctPaths]);
+    EXPECT_GT(stats[Statistic::uvdChecks], 0.0);
+    EXPECT_GT(stats[Statistic::roadmapMs], 0.0);
 }
 
 TEST(CTopPRM, PlansInSE2WithALambdaValidityChecker)

@@ -11,7 +11,7 @@ trap 'rm -rf "$out"' EXIT
 "$tables" --runs 2 --only windows-0-2-0,poles --planners CTopPRM,BlockingSpheres,PRM --motion-validators swept_sphere \
   --sweep-runs 1 --sweep-samples 100,300 --time-limit 5 --out "$out/tables" > /dev/null 2> "$out/err.txt"
 grep -q '| 0-2-0 | 2 | CTopPRM |' "$out/tables/tables.md"
-grep -q '| poles poles2 (n = 4) | B. spheres |' "$out/tables/tables.md"
+grep -q '| poles poles2 (n = 4) | BlockingSpheres |' "$out/tables/tables.md"
 test "$(wc -l < "$out/tables/runs.jsonl")" -eq $((2 * 3 * 4))
 test -s "$out/tables/samples.png"
 "$ompl" --runs 2 --only windows-0-2-0 --planners CTopPRM,PRM --time-limit 2 --out "$out/ompl" 2> /dev/null

@@ -33,40 +33,32 @@ namespace ctopprm
      * validator is honoured.
      *
      * Every distinct path is added to the ProblemDefinition as an exact
-     * solution, shortest first. When the termination condition fires the
-     * paths finished so far are returned; if none is, the roadmap's shortest
-     * path, if there is one. The roadmap grows by `samples` vertices at a
-     * time until start and goal are connected or the termination condition
-     * fires. Runs with a non-zero `seed` repeat bit for bit.
+     * solution, shortest first (MultiPathPlanner). When the termination
+     * condition fires the paths finished so far are returned; if none is, the
+     * roadmap's shortest path, if there is one. The roadmap grows by
+     * `samples` vertices at a time until start and goal are connected or the
+     * termination condition fires. Runs with a non-zero `seed` repeat bit for
+     * bit.
      */
-    class CTopPRM : public MultiPathPlanner
+    class CTopPRM : public PlannerWithSettings<CTopPRMSettings>
     {
     public:
         explicit CTopPRM(const ompl::base::SpaceInformationPtr &si);
         ~CTopPRM() override;
 
-        ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
-        void setup() override;
         /// The roadmap (vertex tag = cluster id, -1 where unreached), the
         /// centroids and the cluster graph (PlannerDataProperties.h).
         void getPlannerData(ompl::base::PlannerData &data) const override;
 
-        const CTopPRMSettings &settings() const { return settings_; }
-        /// Replaces every setting; throws std::invalid_argument when one is out of range.
-        void setSettings(const CTopPRMSettings &settings);
-
-        /// The UVD and shortening resolution in use: uvd_resolution, or the
-        /// space's validity-checking resolution when that is 0. Set by setup()
-        /// and by each solve().
-        double resolution() const { return resolution_; }
+    protected:
+        bool buildRoadmap(const SolveContext &context) override;
+        void prepareSearch(const SolveContext &context) override;
+        std::vector<ompl::geometric::PathGeometric> findRawPaths(const SolveContext &context) override;
+        std::optional<ompl::geometric::PathGeometric> roadmapPath() const override;
+        void releaseRun() override;
 
     private:
         struct Run;
-
-        void releaseRun() override;
-
-        CTopPRMSettings settings_;
-        double resolution_{0.0};
         std::unique_ptr<Run> run_;
     };
 } // namespace ctopprm

@@ -1,124 +1,159 @@
 #pragma once
 
 /// \file
-/// What ctopprm's multi-path planners share: the query, seeded sampling, the
-/// filtering pipeline, the solutions and the statistics.
+/// What ctopprm's multi-path planners share: the solve outline, the query,
+/// seeded sampling, the filtering pipeline, the solutions, the settings as
+/// OMPL parameters and the statistics.
 
-#include <ctopprm/Settings.h>
+#include <ctopprm/PlannerSettings.h>
+#include <ctopprm/PlannerStatistics.h>
 
 #include <ompl/base/Planner.h>
 #include <ompl/geometric/PathGeometric.h>
 
-#include <atomic>
+#include <functional>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace ctopprm
 {
     class SeededSampler;
 
-    /// Figures of the last solve; also published as OMPL progress properties
-    /// (times in milliseconds). Fields a planner has no stage for stay 0.
-    struct PlannerStatistics
-    {
-        std::size_t roadmapVertices{0};
-        std::size_t roadmapEdges{0};
-        std::size_t clusters{0};  ///< CTopPRM's clusters
-        std::size_t uvdChecks{0}; ///< UVD checks while building the roadmap or clusters
-        std::size_t rawPaths{0};  ///< paths the search found, before filtering
-        std::size_t distinctPaths{0};
-        double roadmapMs{0.0};
-        double clusteringMs{0.0};
-        double pathSearchMs{0.0};
-        double filteringMs{0.0};
-    };
-
     /**
      * \brief Base of the planners that return several topologically distinct
      * paths (CTopPRM and the paper's comparison methods).
      *
+     * It owns the one solve outline: read the query, build the planner's
+     * roadmap, run the stages that prepare its search, search it for raw
+     * paths, then shorten, prune by kappa_s and keep one path per UVD class
+     * (Novosad, Penicka and Vonasek, "CTopPRM", IEEE RA-L 2023, Algorithm 1,
+     * filterPaths). A derived planner supplies its roadmap and its raw paths.
+     *
      * A solve reads one start and one goal (sampled from a
      * GoalSampleableRegion) from the ProblemDefinition, so a new query is
      * taken without clearQuery(). Every returned path goes into the
-     * ProblemDefinition as an exact solution, shortest first.
+     * ProblemDefinition as an exact solution, shortest first. When the
+     * termination condition fires the paths finished so far are returned; if
+     * none is, a roadmap path, if there is one.
      */
     class MultiPathPlanner : public ompl::base::Planner
     {
     public:
-        MultiPathPlanner(const ompl::base::SpaceInformationPtr &si, const std::string &name);
         ~MultiPathPlanner() override;
 
+        /// The solve outline above; every stage honours \p ptc.
+        ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) final;
+        /// Checks the settings; throws ompl::Exception naming the bad one (so
+        /// does solve(), for a parameter set after setup()).
+        void setup() override;
         void clear() override;
         /// Everything these planners build belongs to one query, so this frees as much as clear().
         void clearQuery() override;
 
-        /// The distinct paths of the last solve, shortest first.
-        const std::vector<ompl::geometric::PathGeometric> &distinctPaths() const { return paths_; }
+        /// The statistics of the last (or the running) solve.
+        const PlannerStatistics &statistics() const { return statistics_; }
 
-        PlannerStatistics statistics() const;
+        /// Sets the setting called \p name from its text, parsed strictly;
+        /// throws std::invalid_argument naming the setting and the problem.
+        virtual void setSetting(const std::string &name, const std::string &value) = 0;
+        /// Whether this planner has a setting called \p name.
+        virtual bool hasSetting(const std::string &name) const = 0;
 
     protected:
-        /// Registers each field of \p settings as an OMPL parameter with its
-        /// range suggestion; an out-of-range value is refused with a warning.
-        template <typename S> void declareSettings(S &settings)
+        /// \p clusters: the planner clusters its roadmap and reports the clustering statistics.
+        MultiPathPlanner(const ompl::base::SpaceInformationPtr &si, const std::string &name, bool clusters);
+
+        /// What every stage of a solve reads and reports into.
+        struct SolveContext
         {
-            S::forEachField([this, &settings](const auto &field) {
-                using T = std::remove_reference_t<decltype(settings.*field.member)>;
-                params().template declareParam<T>(
-                    field.name,
-                    [&settings, field](T value) {
-                        checkSettingRange(field.name, static_cast<double>(value), field.min, field.max);
-                        settings.*field.member = value;
-                    },
-                    [&settings, field]() { return settings.*field.member; });
-                params()[field.name].setRangeSuggestion(field.rangeSuggestion);
-            });
-        }
+            const ompl::base::State *start;
+            const ompl::base::State *goal;
+            SeededSampler &sampler;
+            /// Delta d of the UVD check and of shortening, resolved (> 0).
+            double uvdResolution;
+            const ompl::base::PlannerTerminationCondition &ptc;
+            PlannerStatistics &statistics;
+        };
 
-        /// The first steps of every solve: checks the planner is set up, reads the
-        /// start and the goal and resets the statistics; false with \p failure set
-        /// when the start or the goal is missing or invalid.
-        bool beginSolve(const ompl::base::PlannerTerminationCondition &ptc, ompl::base::PlannerStatus &failure);
-        const ompl::base::State *start() const { return start_; }
-        const ompl::base::State *goal() const { return goal_; }
-
-        /// A sampler seeded with \p seed (0 draws one from OMPL's generator),
-        /// informed by the ellipsoid of major axis ellipseRatio x |start - goal|
-        /// when the objective is path length and the space is R^n.
-        std::unique_ptr<SeededSampler> makeSampler(unsigned int seed, double ellipseRatio) const;
-
-        /// \p uvdResolution, or the space's validity-checking resolution when it is 0.
-        double resolveResolution(double uvdResolution) const;
-
-        /// Runs the shared filtering pipeline on \p raw, adds the distinct
-        /// paths to the ProblemDefinition and returns EXACT_SOLUTION. When
-        /// nothing survives (the run was stopped, say), \p fallback is returned
-        /// instead, shortened if there is time.
-        ompl::base::PlannerStatus finish(std::vector<ompl::geometric::PathGeometric> raw, double kappaS,
-                                         double resolution,
-                                         const std::optional<ompl::geometric::PathGeometric> &fallback,
-                                         const ompl::base::PlannerTerminationCondition &ptc, PlannerStatistics &stats);
-
-        /// Makes \p stats what the progress properties report.
-        void publish(const PlannerStatistics &stats);
-
+        /// Builds the planner's roadmap for the query; true once start and goal are connected.
+        virtual bool buildRoadmap(const SolveContext &context) = 0;
+        /// The stages between the roadmap and the search (CTopPRM's clustering); none by default.
+        virtual void prepareSearch(const SolveContext &context);
+        /// The candidate paths, start to goal, before filtering.
+        virtual std::vector<ompl::geometric::PathGeometric> findRawPaths(const SolveContext &context) = 0;
+        /// A start-goal path of the roadmap to return when no raw path finishes
+        /// filtering in time; none by default (the first raw path then serves).
+        virtual std::optional<ompl::geometric::PathGeometric> roadmapPath() const;
         /// Frees what the derived planner built for the last query.
         virtual void releaseRun() = 0;
 
-        /// Registers the progress properties of the statistics a planner has.
-        void addStatisticsProperties(bool clusterStages);
+        /// The settings every multi-path planner has.
+        virtual const MultiPathSettings &sharedSettings() const = 0;
+        /// Throws std::invalid_argument naming the first bad setting.
+        virtual void validateSettings() const = 0;
+
+        /// Registers one setting as an OMPL parameter whose text is parsed
+        /// strictly by \p set (which throws std::invalid_argument on bad text).
+        void declareSetting(const std::string &name, const std::string &suggestion,
+                            std::function<void(const std::string &)> set, std::function<std::string()> get);
 
     private:
+        /// validateSettings(), its error as an ompl::Exception from \p caller.
+        void checkSettings(const char *caller) const;
+        /// Reads start and goal; the failure status when one is missing or invalid.
+        std::optional<ompl::base::PlannerStatus> readQuery(const ompl::base::PlannerTerminationCondition &ptc);
+        std::unique_ptr<SeededSampler> makeSampler() const;
+        double resolveUvdResolution() const;
+        void addSolutions(std::vector<ompl::geometric::PathGeometric> raw,
+                          std::optional<ompl::geometric::PathGeometric> fallback, double uvdResolution,
+                          const ompl::base::PlannerTerminationCondition &ptc);
         void release();
 
         ompl::base::State *start_{nullptr};
         ompl::base::State *goal_{nullptr};
-        std::vector<ompl::geometric::PathGeometric> paths_;
+        PlannerStatistics statistics_;
+    };
 
-        // Read by the Benchmark's progress thread while solve() runs.
-        std::atomic<std::size_t> roadmapVertices_{0}, roadmapEdges_{0}, clusters_{0}, uvdChecks_{0}, rawPaths_{0},
-            distinctPaths_{0};
-        std::atomic<double> roadmapMs_{0.0}, clusteringMs_{0.0}, pathSearchMs_{0.0}, filteringMs_{0.0};
+    /**
+     * \brief A multi-path planner configured by the settings struct \p S (a
+     * MultiPathSettings with the planner's own fields and forEachField()).
+     * Every field is an OMPL parameter, parsed strictly and range-checked;
+     * settings()/setSettings() read and replace them all at once.
+     */
+    template <typename S> class PlannerWithSettings : public MultiPathPlanner
+    {
+    public:
+        const S &settings() const { return settings_; }
+        /// Replaces every setting; throws std::invalid_argument when one is out of range.
+        void setSettings(const S &settings)
+        {
+            settings.validate();
+            settings_ = settings;
+        }
+        void setSetting(const std::string &name, const std::string &value) override
+        {
+            ctopprm::setSetting(settings_, name, value);
+        }
+        bool hasSetting(const std::string &name) const override { return ctopprm::hasSetting<S>(name); }
+
+    protected:
+        PlannerWithSettings(const ompl::base::SpaceInformationPtr &si, const std::string &name, bool clusters)
+            : MultiPathPlanner(si, name, clusters)
+        {
+            S::forEachField([this](const auto &field) {
+                const std::string fieldName = field.name;
+                declareSetting(
+                    fieldName, field.suggestion,
+                    [this, fieldName](const std::string &text) { ctopprm::setSetting(settings_, fieldName, text); },
+                    [this, fieldName] { return getSetting(settings_, fieldName); });
+            });
+        }
+
+        const MultiPathSettings &sharedSettings() const override { return settings_; }
+        void validateSettings() const override { settings_.validate(); }
+
+        S settings_;
     };
 } // namespace ctopprm

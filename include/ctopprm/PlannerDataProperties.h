@@ -11,9 +11,17 @@
 
 namespace ctopprm
 {
-    /// Property keys of CTopPRM's PlannerData.
+    /// Property keys of the PlannerData of ctopprm's planners.
     namespace property
     {
+        /// What a vertex tag means: one of the vertexTag... values below.
+        inline constexpr const char *vertexTag = "vertex tag";
+        /// CTopPRM: the tag is the vertex's cluster id, -1 where no cluster reached it.
+        inline constexpr const char *vertexTagCluster = "cluster";
+        /// The visibility planners: 1 for a guard, 0 for a connector.
+        inline constexpr const char *vertexTagGuard = "guard";
+        /// The blocking-spheres planner: 1 where a blocking sphere removed the vertex.
+        inline constexpr const char *vertexTagBlocked = "blocked";
         /// Roadmap vertex index of each cluster's centroid, in cluster-id order.
         inline constexpr const char *centroidVertices = "centroid vertices";
         /// The cluster graph: pairs of cluster ids, one pair per edge.

@@ -20,22 +20,32 @@ namespace ctopprm::cli
 {
     namespace
     {
-        void applyParameters(ompl::base::Planner &planner, const scene::Query &query,
-                             const std::vector<std::string> &overrides)
+        NamedSettings parseOverrides(const std::vector<std::string> &overrides)
         {
-            scene::applyQuerySettings(planner, query);
-            auto &params = planner.params();
+            NamedSettings named;
             for (const auto &item : overrides)
             {
                 const auto eq = item.find('=');
                 if (eq == std::string::npos || eq == 0)
                     throw std::invalid_argument("--set: expected NAME=VALUE, got '" + item + "'");
-                const auto name = item.substr(0, eq);
-                if (!params.hasParam(name))
-                    throw std::invalid_argument("--set: planner " + planner.getName() + " has no parameter '" + name +
-                                                "'");
-                if (!params.setParam(name, item.substr(eq + 1)))
-                    throw std::invalid_argument("--set: planner " + planner.getName() + " rejected " + item);
+                named.emplace_back(item.substr(0, eq), item.substr(eq + 1));
+            }
+            return named;
+        }
+
+        void applyParameters(ompl::base::Planner &planner, const scene::Query &query, unsigned int seed,
+                             const std::vector<std::string> &overrides)
+        {
+            const auto named = parseOverrides(overrides);
+            applySettings(planner, query.settings, OtherSettings::skip);
+            applySettings(planner, {{"seed", std::to_string(seed)}}, OtherSettings::skip);
+            try
+            {
+                applySettings(planner, named, OtherSettings::refuse);
+            }
+            catch (const std::invalid_argument &e)
+            {
+                throw std::invalid_argument(std::string("--set: ") + e.what());
             }
         }
 
@@ -61,10 +71,13 @@ namespace ctopprm::cli
         SvgOverlay roadmapOverlay(const ompl::base::PlannerData &data, const scene::RobotPosition &position)
         {
             SvgOverlay overlay;
+            // Only CTopPRM's tags are clusters; a guard or blocked flag is no colour.
+            const auto tag = data.properties.find(property::vertexTag);
+            const bool clusters = tag != data.properties.end() && tag->second == property::vertexTagCluster;
             for (unsigned int i = 0; i < data.numVertices(); ++i)
             {
                 const auto &v = data.getVertex(i);
-                overlay.vertices.push_back({position(v.getState()), v.getTag()});
+                overlay.vertices.push_back({position(v.getState()), clusters ? v.getTag() : -1});
             }
             for (unsigned int i = 0; i < data.numVertices(); ++i)
             {
@@ -92,9 +105,7 @@ namespace ctopprm::cli
         ompl::RNG::setSeed(options.seed);
         auto setup = scene::makeSimpleSetup(scene, query, options.motionCheck.value_or(scene.motionCheck));
         auto planner = makePlanner(options.planner, setup->getSpaceInformation());
-        if (planner->params().hasParam("seed"))
-            planner->params().setParam("seed", std::to_string(options.seed));
-        applyParameters(*planner, query, options.overrides);
+        applyParameters(*planner, query, options.seed, options.overrides);
         setup->setPlanner(planner);
         setup->setup();
 

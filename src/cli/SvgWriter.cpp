@@ -288,7 +288,7 @@ namespace ctopprm::cli
                 for (const auto &v : overlay.vertices)
                 {
                     const auto fill =
-                        layers.clusters ? colour(static_cast<std::size_t>(std::max(0, v.cluster))) : "#888";
+                        layers.clusters && v.cluster >= 0 ? colour(static_cast<std::size_t>(v.cluster)) : "#888";
                     d.circle(view.map(v.point), 1.8, std::string("fill=\"") + fill + "\"");
                 }
             if (layers.clusterGraph)

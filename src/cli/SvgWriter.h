@@ -17,7 +17,7 @@ namespace ctopprm::cli
         struct Vertex
         {
             Eigen::Vector3d point;
-            int cluster;
+            int cluster; ///< -1 where the vertex is in no cluster (or the planner has none)
         };
         std::vector<Vertex> vertices;
         std::vector<std::pair<unsigned int, unsigned int>> edges;        ///< vertex indices

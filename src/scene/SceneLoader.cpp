@@ -1,5 +1,7 @@
 #include <ctopprm/scene/SceneLoader.h>
 
+#include <ctopprm/PlannerRegistry.h>
+
 #include "scene/MeshLoader.h"
 #include "scene/WallDecomposition.h"
 
@@ -223,7 +225,7 @@ namespace ctopprm::scene
                 if (top.has("motion_validator"))
                     parseMotionValidator(top["motion_validator"]);
                 if (top.has("settings"))
-                    applySettings(top["settings"], defaults_, explicitDefaults_);
+                    applySettings(top["settings"], defaults_);
                 if (top.has("obstacles"))
                     for (const auto &f : top["obstacles"].items())
                         parseObstacle(f);
@@ -266,24 +268,31 @@ namespace ctopprm::scene
                     f.fail("expected swept_sphere or discrete, got '" + s + "'");
             }
 
-            void applySettings(const Field &f, CTopPRMSettings &settings, std::vector<std::string> &named)
+            /// Adds the settings of \p f to \p settings, a later value of a name
+            /// replacing the earlier one in its place.
+            void applySettings(const Field &f, NamedSettings &settings)
             {
                 for (const auto &[key, value] : f.entries())
                 {
+                    const auto text = value.text();
                     try
                     {
-                        setSetting(settings, key, value.text());
+                        checkSetting(key, text);
                     }
                     catch (const std::invalid_argument &e)
                     {
                         value.fail(e.what());
                     }
-                    if (std::find(named.begin(), named.end(), key) == named.end())
-                        named.push_back(key);
+                    const auto same = std::find_if(settings.begin(), settings.end(),
+                                                   [&key = key](const auto &entry) { return entry.first == key; });
+                    if (same != settings.end())
+                        same->second = text;
+                    else
+                        settings.emplace_back(key, text);
                 }
                 try
                 {
-                    settings.validate();
+                    checkSettings(settings);
                 }
                 catch (const std::invalid_argument &e)
                 {
@@ -456,17 +465,15 @@ namespace ctopprm::scene
                 q.start = parsePoint(f["start"]);
                 q.goal = parsePoint(f["goal"]);
                 q.settings = defaults_;
-                q.explicitSettings = explicitDefaults_;
                 if (f.has("settings"))
-                    applySettings(f["settings"], q.settings, q.explicitSettings);
+                    applySettings(f["settings"], q.settings);
                 scene_.queries.push_back(std::move(q));
             }
 
             const std::string &file_;
             std::string baseDir_;
             Scene scene_;
-            CTopPRMSettings defaults_;
-            std::vector<std::string> explicitDefaults_;
+            NamedSettings defaults_;
         };
     } // namespace
 

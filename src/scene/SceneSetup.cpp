@@ -92,12 +92,4 @@ namespace ctopprm::scene
     {
         return makeSimpleSetup(scene, query, scene.motionCheck);
     }
-
-    void applyQuerySettings(ompl::base::Planner &planner, const Query &query)
-    {
-        auto &params = planner.params();
-        for (const auto &name : query.explicitSettings)
-            if (params.hasParam(name))
-                params.setParam(name, getSetting(query.settings, name));
-    }
 } // namespace ctopprm::scene

@@ -175,7 +175,7 @@ TEST_F(CommandLine, BadInputGetsOneLineExitTwoAndNoOutputFile)
         {"plan " + variant("start: [1, 3]", "start: [5, 3]"), "bad10.yaml:14: queries[0].start: query 'q': the robot"},
         {"plan " + good + " --query nowhere", "has no query 'nowhere' (it has: q)"},
         {"plan " + good + " --planner Magic", "unknown planner 'Magic'"},
-        {"plan " + good + " --set warp=9", "planner CTopPRM has no parameter 'warp'"},
+        {"plan " + good + " --set warp=9", "planner CTopPRM has no setting 'warp'"},
         {"plan " + good + " --time-limit -1", "--time-limit: must be positive"},
         {"plan " + (dir_ / "none.yaml").string(), "none.yaml: no such scene file"},
         {"plan " + good + " --motion-validator sloppy", "motion-validator"},

@@ -2,17 +2,17 @@
 // multi-path planner of the library owes its users, and the behaviour that
 // identifies each method.
 
-#include <ctopprm/BlockingSpheresPRM.h>
-#include <ctopprm/PathDeformationPRM.h>
 #include <ctopprm/PlannerRegistry.h>
-#include <ctopprm/RaptorTopoPRM.h>
+#include <ctopprm/comparison/BlockingSpheresPRM.h>
+#include <ctopprm/comparison/PathDeformationPRM.h>
+#include <ctopprm/comparison/RaptorTopoPRM.h>
 #include <ctopprm/scene/GateLabeller.h>
 #include <ctopprm/scene/SceneLoader.h>
 #include <ctopprm/scene/SceneSetup.h>
 
-#include "BlockingSpheres.h"
-#include "Deformation.h"
-#include "SeededSampler.h"
+#include "comparison/BlockingSpheres.h"
+#include "pipeline/Deformation.h"
+#include "pipeline/SeededSampler.h"
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/goals/GoalState.h>
@@ -45,8 +45,9 @@ TEST(ComparisonPlanners, ReturnValidDistinctSortedPathsWithinKappaS)
                 SCOPED_TRACE(std::string(planner) + " " + name + " seed " + std::to_string(seed));
                 auto ss = scene::makeSimpleSetup(scene, query);
                 auto p = makePlanner(planner, ss->getSpaceInformation());
-                scene::applyQuerySettings(*p, query);
-                p->params().setParam("seed", std::to_string(seed));
+                applySettings(*p, query.settings, OtherSettings::skip);
+                applySettings(*p, {{"seed", std::to_string(seed)}}, OtherSettings::refuse);
+                const double kappaS = std::stod(p->params()["kappa_s"].getValue());
                 ss->setPlanner(p);
                 ASSERT_EQ(ss->solve(30.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
                 const scene::RobotPosition position = scene.robotPosition();
@@ -61,11 +62,11 @@ TEST(ComparisonPlanners, ReturnValidDistinctSortedPathsWithinKappaS)
                     EXPECT_TRUE(position(path.getState(0)).isApprox(query.start));
                     EXPECT_TRUE(position(path.getState(static_cast<unsigned int>(path.getStateCount() - 1)))
                                     .isApprox(query.goal));
-                    EXPECT_LE(path.length(), query.settings.kappaS * paths.front().length() + 1e-9);
+                    EXPECT_LE(path.length(), kappaS * paths.front().length() + 1e-9);
                     if (i > 0)
                         EXPECT_LE(paths[i - 1].length(), path.length());
                     for (std::size_t j = 0; j < i; ++j)
-                        EXPECT_FALSE(uvdDeformable(path, paths[j], scene.resolution, never));
+                        EXPECT_EQ(uvdDeformable(path, paths[j], scene.resolution, never), false);
                     labels.insert(scene::labelText(scene::gateLabel(path, position, scene.gates)));
                 }
                 if (!scene.gates.empty())
@@ -110,17 +111,18 @@ TEST(ComparisonPlanners, BlockingTheFirstPathsNarrowestPointOpensTheOtherWindow)
     const auto scene = scene::loadScene(scenePath("windows-0-2-0"));
     auto ss = scene::makeSimpleSetup(scene, scene.defaultQuery());
     const auto si = ss->getSpaceInformation();
-    Roadmap roadmap(si);
-    SeededSampler sampler(si, 5);
     const auto &pdef = *ss->getProblemDefinition();
-    ASSERT_TRUE(sampler.setInformed(
-        pdef.getStartState(0), pdef.getGoal()->as<ompl::base::GoalState>()->getState(),
-        3.0 * si->distance(pdef.getStartState(0), pdef.getGoal()->as<ompl::base::GoalState>()->getState())));
-    PlannerStatistics stats;
-    ASSERT_TRUE(buildConnectedRoadmap(roadmap, pdef.getStartState(0),
-                                      pdef.getGoal()->as<ompl::base::GoalState>()->getState(), sampler, {1000, 13, 100},
-                                      never, stats));
-    EXPECT_EQ(stats.roadmapVertices, 1000u);
+    const auto *start = pdef.getStartState(0);
+    const auto *goal = pdef.getGoal()->as<ompl::base::GoalState>()->getState();
+    Roadmap roadmap(si, start, goal);
+    SeededSampler sampler(si, 5);
+    ASSERT_TRUE(sampler.setInformed(start, goal, 3.0 * si->distance(start, goal)));
+    RoadmapSettings settings;
+    settings.samples = 1000;
+    settings.neighbours = 13;
+    settings.samplingAttempts = 100;
+    ASSERT_TRUE(buildConnectedRoadmap(roadmap, sampler, settings, never));
+    EXPECT_EQ(roadmap.vertexCount(), 1000u);
     std::vector<bool> blocked(roadmap.vertexCount(), false);
     const auto checker = si->getStateValidityChecker();
     const auto found = findBlockedPaths(
@@ -132,7 +134,8 @@ TEST(ComparisonPlanners, BlockingTheFirstPathsNarrowestPointOpensTheOtherWindow)
     };
     EXPECT_EQ(label(found[0].path), "B1");
     const auto &b1 = scene.gates[0].region;
-    const auto centre = position(roadmap.state(found[0].centre));
+    ASSERT_TRUE(found[0].centre);
+    const auto centre = position(roadmap.state(*found[0].centre));
     EXPECT_NEAR(centre.x(), b1.center().x(), 2.5);
     EXPECT_NEAR(centre.y(), b1.center().y(), 2.5);
     bool otherWindow = false;
@@ -142,7 +145,7 @@ TEST(ComparisonPlanners, BlockingTheFirstPathsNarrowestPointOpensTheOtherWindow)
     for (const auto &p : splicePaths(roadmap, found, blocked, never))
     {
         EXPECT_TRUE(toPath(roadmap, p).check());
-        EXPECT_EQ(p.vertices.front(), Roadmap::start);
-        EXPECT_EQ(p.vertices.back(), Roadmap::goal);
+        EXPECT_EQ(p.vertices.front(), roadmap.start());
+        EXPECT_EQ(p.vertices.back(), roadmap.goal());
     }
 }

@@ -72,12 +72,20 @@ TEST(SceneLoader, ReadsEveryKindOfObstacleGateAndQuery)
     EXPECT_EQ(s.gates[1].name, "G");
     ASSERT_EQ(s.queries.size(), 2u);
     EXPECT_EQ(s.query("across").goal, Eigen::Vector3d(9, 5, 1));
-    EXPECT_DOUBLE_EQ(s.query("across").settings.kappaP, 2.5);
-    EXPECT_DOUBLE_EQ(s.query("across").settings.kappaS, 1.3);
-    EXPECT_EQ(s.query("across").settings.samples, 200u);
-    EXPECT_DOUBLE_EQ(s.query("second").settings.kappaP, 1.8);
-    EXPECT_EQ(s.query("across").explicitSettings, (std::vector<std::string>{"samples", "kappa_s", "kappa_p"}));
+    using ctopprm::NamedSettings;
+    EXPECT_EQ(s.query("across").settings, (NamedSettings{{"samples", "200"}, {"kappa_s", "1.3"}, {"kappa_p", "2.5"}}));
+    EXPECT_EQ(s.query("second").settings, (NamedSettings{{"samples", "200"}, {"kappa_s", "1.3"}}));
     EXPECT_THROW(s.query("third"), std::invalid_argument);
+}
+
+TEST(SceneLoader, KeepsEveryPlannersSettingsAsWritten)
+{
+    // A blocking-spheres setting beside CTopPRM's, and a value no 6-digit stream keeps.
+    const Scene s =
+        parseScene(replaced(valid, "kappa_p: 2.5", "max_paths: 12, kappa_p: 3.14159265358979"), "scene.yaml", ".");
+    EXPECT_EQ(s.query("across").settings,
+              (ctopprm::NamedSettings{
+                  {"samples", "200"}, {"kappa_s", "1.3"}, {"max_paths", "12"}, {"kappa_p", "3.14159265358979"}}));
 }
 
 TEST(SceneLoader, PlanarScenesTakeTwoCoordinatesAtThePlaneHeight)
@@ -122,6 +130,12 @@ TEST(SceneLoader, EachBadInputNamesFileLineKeyAndProblem)
         {replaced(valid, "kappa_p: 2.5", "kappa_p: 0.5"),
          "scene.yaml:23: queries[0].settings.kappa_p: setting kappa_p: 0.5 is outside [1, 100]"},
         {replaced(valid, "kappa_p: 2.5", "kappa: 2.5"), "queries[0].settings.kappa: unknown setting 'kappa'"},
+        {replaced(valid, "kappa_p: 2.5", "kappa_p: 2.5abc"),
+         "scene.yaml:23: queries[0].settings.kappa_p: setting kappa_p: '2.5abc' is not a number"},
+        {replaced(valid, "kappa_p: 2.5", "max_clusters: 3, min_clusters: 5"),
+         "scene.yaml:23: queries[0].settings: setting min_clusters: 5 is above max_clusters 3"},
+        {replaced(valid, "kappa_p: 2.5", "splice: 2"),
+         "scene.yaml:23: queries[0].settings.splice: setting splice: 2 is outside [0, 1]"},
         {replaced(valid, "space: 3d", "space: 4d"), "scene.yaml:2: space: expected planar or 3d, got '4d'"},
         {replaced(valid, "motion_validator: discrete", "motion_validator: exact"),
          "motion_validator: expected swept_sphere or discrete"},

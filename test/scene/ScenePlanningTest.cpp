@@ -6,7 +6,7 @@
 #include <ctopprm/scene/SceneLoader.h>
 #include <ctopprm/scene/SceneSetup.h>
 
-#include "Deformation.h"
+#include "pipeline/Deformation.h"
 
 #include <ompl/base/goals/GoalState.h>
 
@@ -30,13 +30,15 @@ namespace
     {
         std::vector<og::PathGeometric> paths;
         std::vector<std::string> labels;
+        double kappaS{};
     };
 
     Outcome plan(const scene::Scene &scene, const scene::Query &query, unsigned int seed, double kappaS = 0.0)
     {
         auto ss = scene::makeSimpleSetup(scene, query);
         auto planner = std::make_shared<CTopPRM>(ss->getSpaceInformation());
-        auto settings = query.settings;
+        CTopPRMSettings settings;
+        setKnownSettings(settings, query.settings);
         settings.seed = seed;
         if (kappaS > 0.0)
             settings.kappaS = kappaS;
@@ -44,6 +46,7 @@ namespace
         ss->setPlanner(planner);
         EXPECT_EQ(ss->solve(30.0), ompl::base::PlannerStatus::EXACT_SOLUTION) << scene.name << " " << query.name;
         Outcome out;
+        out.kappaS = settings.kappaS;
         const scene::RobotPosition position = scene.robotPosition();
         for (const auto &s : ss->getProblemDefinition()->getSolutions())
         {
@@ -65,11 +68,11 @@ namespace
             EXPECT_TRUE(p.check()) << scene.name << " path " << i;
             EXPECT_TRUE(position(p.getState(0)).isApprox(query.start));
             EXPECT_TRUE(position(p.getState(static_cast<unsigned int>(p.getStateCount() - 1))).isApprox(query.goal));
-            EXPECT_LE(p.length(), query.settings.kappaS * out.paths.front().length() + 1e-9);
+            EXPECT_LE(p.length(), out.kappaS * out.paths.front().length() + 1e-9);
             if (i > 0)
                 EXPECT_LE(out.paths[i - 1].length(), p.length());
             for (std::size_t j = 0; j < i; ++j)
-                EXPECT_FALSE(uvdDeformable(p, out.paths[j], resolution, never))
+                EXPECT_EQ(uvdDeformable(p, out.paths[j], resolution, never), false)
                     << scene.name << " paths " << j << " and " << i;
         }
     }

@@ -6,7 +6,7 @@
 /// The planners never see this; it is turned into an OMPL SpaceInformation by
 /// SceneSetup.h.
 
-#include <ctopprm/CTopPRMSettings.h>
+#include <ctopprm/PlannerSettings.h>
 #include <ctopprm/scene/RobotPosition.h>
 
 #include <Eigen/Core>
@@ -79,10 +79,10 @@ namespace ctopprm::scene
         std::string name;
         Eigen::Vector3d start; ///< z is the plane height for planar scenes
         Eigen::Vector3d goal;
-        CTopPRMSettings settings; ///< the scene's settings with the query's overrides
-        /// Names of the settings the scene file gave explicitly, so that a
-        /// planner other than CTopPRM can be given only those it shares.
-        std::vector<std::string> explicitSettings;
+        /// The scene's settings with the query's overrides, as the file wrote
+        /// them (checked at load time against ctopprm's planners' settings);
+        /// ctopprm::applySettings() gives a planner those it has.
+        NamedSettings settings;
     };
 
     /// Which motion validator a scene's SpaceInformation uses.

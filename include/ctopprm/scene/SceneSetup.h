@@ -46,8 +46,4 @@ namespace ctopprm::scene
 
     /// makeSimpleSetup() with the scene's own motion validator.
     ompl::geometric::SimpleSetupPtr makeSimpleSetup(const Scene &scene, const Query &query);
-
-    /// Gives \p planner the settings \p query names explicitly (they are
-    /// CTopPRM's; another planner gets those of the same name it declares).
-    void applyQuerySettings(ompl::base::Planner &planner, const Query &query);
 } // namespace ctopprm::scene

@@ -1,0 +1,82 @@
+#include "clustering/CentroidSelection.h"
+
+#include "clustering/ConnectionPaths.h"
+
+#include <algorithm>
+#include <limits>
+
+namespace ctopprm
+{
+    namespace
+    {
+        double ratio(const Connection &c)
+        {
+            return c.shortest.cost > 0.0 ? c.longest.cost / c.shortest.cost : std::numeric_limits<double>::infinity();
+        }
+
+        /// The end of \p c's longest bridge nearer to its own centroid, unless it is a centroid already.
+        std::optional<Vertex> splitPoint(const Connection &c, const Clustering &clustering)
+        {
+            Vertex first = c.longest.u;
+            Vertex second = c.longest.v;
+            if (clustering.distance[second] < clustering.distance[first])
+                std::swap(first, second);
+            for (Vertex v : {first, second})
+                if (!clustering.isCentroid(v))
+                    return v;
+            return std::nullopt;
+        }
+    } // namespace
+
+    std::optional<Vertex> chooseCentroid(const std::vector<Connection> &connections, const Clustering &clustering,
+                                         bool splitAnyway, const std::function<bool(const Connection &)> &deformable)
+    {
+        std::vector<const Connection *> order;
+        for (const auto &c : connections)
+            order.push_back(&c);
+        std::stable_sort(order.begin(), order.end(),
+                         [](const Connection *x, const Connection *y) { return ratio(*x) > ratio(*y); });
+        for (const Connection *c : order)
+        {
+            const auto candidate = splitPoint(*c, clustering);
+            if (candidate && !deformable(*c))
+                return candidate;
+        }
+        if (!splitAnyway)
+            return std::nullopt;
+        std::stable_sort(order.begin(), order.end(),
+                         [](const Connection *x, const Connection *y) { return x->longest.cost > y->longest.cost; });
+        for (const Connection *c : order)
+            if (const auto candidate = splitPoint(*c, clustering))
+                return candidate;
+        return std::nullopt;
+    }
+
+    RefinementSettings refinementSettings(const CTopPRMSettings &settings)
+    {
+        RefinementSettings refinement;
+        refinement.minClusters = settings.minClusters;
+        refinement.maxClusters = settings.maxClusters;
+        return refinement;
+    }
+
+    Clustering refineClusters(const Roadmap &roadmap, ConnectionPaths &paths, const RefinementSettings &settings,
+                              const ompl::base::PlannerTerminationCondition &ptc)
+    {
+        const auto &graph = roadmap.graph();
+        Clustering clustering = clusterRoadmap(graph, {roadmap.start(), roadmap.goal()});
+        while (clustering.clusterCount() < settings.maxClusters && !ptc)
+        {
+            const auto connections = findConnections(graph, clustering);
+            const auto centroid = chooseCentroid(
+                connections, clustering, clustering.clusterCount() < settings.minClusters, [&](const Connection &c) {
+                    // An unfinished answer splits nothing; the loop then ends on ptc.
+                    return paths.deformable(clustering, c, ptc).value_or(true);
+                });
+            if (!centroid || ptc)
+                break;
+            addCentroid(graph, clustering, *centroid);
+        }
+        return clustering;
+    }
+} // namespace ctopprm

@@ -1,0 +1,26 @@
+#include "clustering/ClusterGraph.h"
+
+#include "clustering/ConnectionPaths.h"
+
+namespace ctopprm
+{
+    PathGraph buildClusterGraph(const Roadmap &roadmap, const Clustering &clustering,
+                                const std::vector<Connection> &connections, ConnectionPaths &paths,
+                                const ompl::base::PlannerTerminationCondition &ptc)
+    {
+        PathGraph result;
+        result.graph = PathGraph::Graph(clustering.clusterCount());
+        result.start = static_cast<std::size_t>(clustering.cluster[roadmap.start()]);
+        result.goal = static_cast<std::size_t>(clustering.cluster[roadmap.goal()]);
+        for (const auto &c : connections)
+        {
+            if (ptc)
+                break;
+            auto path = paths.path(clustering, c.shortest, ptc);
+            const double length = path->length();
+            boost::add_edge(static_cast<std::size_t>(c.a), static_cast<std::size_t>(c.b),
+                            PathGraphEdge{std::move(path), length}, result.graph);
+        }
+        return result;
+    }
+} // namespace ctopprm

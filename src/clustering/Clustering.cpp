@@ -1,0 +1,117 @@
+#include "clustering/Clustering.h"
+
+#include <algorithm>
+#include <functional>
+#include <limits>
+#include <map>
+#include <queue>
+
+namespace ctopprm
+{
+    namespace
+    {
+        using Entry = std::pair<double, Vertex>;
+        using Heap = std::priority_queue<Entry, std::vector<Entry>, std::greater<>>;
+
+        /// Dijkstra over the seeds already in \p heap. An entry whose distance is
+        /// no longer its vertex's is stale and skipped, so a vertex pushed twice
+        /// is settled once, at its final distance.
+        void settle(const RoadmapGraph &graph, Clustering &c, Heap &heap)
+        {
+            while (!heap.empty())
+            {
+                const auto [d, u] = heap.top();
+                heap.pop();
+                if (d > c.distance[u])
+                    continue;
+                for (const auto e : boost::make_iterator_range(boost::out_edges(u, graph)))
+                {
+                    const Vertex n = boost::target(e, graph);
+                    const double candidate = d + graph[e].length;
+                    if (candidate < c.distance[n])
+                    {
+                        c.distance[n] = candidate;
+                        c.cluster[n] = c.cluster[u];
+                        c.parent[n] = u;
+                        heap.emplace(candidate, n);
+                    }
+                }
+            }
+        }
+
+        void seed(Clustering &c, Vertex centroid, Heap &heap)
+        {
+            c.cluster[centroid] = static_cast<int>(c.centroids.size());
+            c.centroids.push_back(centroid);
+            c.distance[centroid] = 0.0;
+            c.parent[centroid] = centroid;
+            heap.emplace(0.0, centroid);
+        }
+    } // namespace
+
+    Clustering clusterRoadmap(const RoadmapGraph &graph, const std::vector<Vertex> &centroids)
+    {
+        const std::size_t n = boost::num_vertices(graph);
+        Clustering c;
+        c.cluster.assign(n, Clustering::unreached);
+        c.distance.assign(n, std::numeric_limits<double>::infinity());
+        c.parent.resize(n);
+        for (std::size_t v = 0; v < n; ++v)
+            c.parent[v] = v;
+        Heap heap;
+        for (Vertex centroid : centroids)
+            seed(c, centroid, heap);
+        settle(graph, c, heap);
+        return c;
+    }
+
+    void addCentroid(const RoadmapGraph &graph, Clustering &clustering, Vertex centroid)
+    {
+        Heap heap;
+        seed(clustering, centroid, heap);
+        settle(graph, clustering, heap);
+    }
+
+    std::vector<Connection> findConnections(const RoadmapGraph &graph, const Clustering &c)
+    {
+        std::map<std::pair<int, int>, Connection> pairs;
+        for (const auto e : boost::make_iterator_range(boost::edges(graph)))
+        {
+            Vertex u = boost::source(e, graph);
+            Vertex v = boost::target(e, graph);
+            if (c.cluster[u] == Clustering::unreached || c.cluster[v] == Clustering::unreached ||
+                c.cluster[u] == c.cluster[v])
+                continue;
+            if (c.cluster[u] > c.cluster[v])
+                std::swap(u, v);
+            const ClusterBridge bridge{u, v, c.distance[u] + graph[e].length + c.distance[v]};
+            const auto key = std::make_pair(c.cluster[u], c.cluster[v]);
+            const auto [it, isNew] = pairs.try_emplace(key, Connection{key.first, key.second, bridge, bridge});
+            if (isNew)
+                continue;
+            if (bridge.cost < it->second.shortest.cost)
+                it->second.shortest = bridge;
+            if (bridge.cost > it->second.longest.cost)
+                it->second.longest = bridge;
+        }
+        std::vector<Connection> connections;
+        for (auto &entry : pairs)
+            connections.push_back(entry.second);
+        return connections;
+    }
+
+    std::vector<Vertex> bridgePath(const Clustering &c, const ClusterBridge &bridge)
+    {
+        auto towardsCentroid = [&c](Vertex from) {
+            std::vector<Vertex> chain{from};
+            while (c.parent[chain.back()] != chain.back())
+                chain.push_back(c.parent[chain.back()]);
+            return chain;
+        };
+        std::vector<Vertex> path = towardsCentroid(bridge.u);
+        std::reverse(path.begin(), path.end());
+        const auto rest = towardsCentroid(bridge.v);
+        path.insert(path.end(), rest.begin(), rest.end());
+        return path;
+    }
+} // namespace ctopprm

@@ -1,0 +1,57 @@
+#pragma once
+
+#include "pipeline/Roadmap.h"
+
+#include <vector>
+
+namespace ctopprm
+{
+    /// The shortest-path forest of Algorithm 2: every roadmap vertex belongs
+    /// to the cluster of its nearest centroid by roadmap distance.
+    struct Clustering
+    {
+        static constexpr int unreached = -1;
+
+        std::vector<Vertex> centroids; ///< cluster id -> its centroid
+        std::vector<int> cluster;      ///< vertex -> cluster id, or unreached
+        std::vector<double> distance;  ///< vertex -> roadmap distance to its centroid
+        std::vector<Vertex> parent;    ///< vertex -> next vertex towards its centroid (itself at a centroid)
+
+        std::size_t clusterCount() const { return centroids.size(); }
+        bool isCentroid(Vertex v) const { return cluster[v] != unreached && parent[v] == v; }
+    };
+
+    /// One multi-source Dijkstra from all \p centroids at once, O(E log V).
+    Clustering clusterRoadmap(const RoadmapGraph &graph, const std::vector<Vertex> &centroids);
+
+    /// Makes \p centroid the centroid of a new cluster and updates \p clustering
+    /// in place: a Dijkstra from the new centroid that visits only the vertices
+    /// it comes nearer to, with the same result as clusterRoadmap() on all
+    /// centroids (exact distance ties aside).
+    void addCentroid(const RoadmapGraph &graph, Clustering &clustering, Vertex centroid);
+
+    /// A roadmap edge (u, v) that joins cluster a (of u) to cluster b (of v), a < b.
+    struct ClusterBridge
+    {
+        Vertex u;
+        Vertex v;
+        double cost; ///< distance(u) + |uv| + distance(v): centroid a to centroid b through this edge
+    };
+
+    /// The cheapest and the most expensive bridges between two touching
+    /// clusters: the paper's P_min and P_max.
+    struct Connection
+    {
+        int a;
+        int b;
+        ClusterBridge shortest;
+        ClusterBridge longest;
+    };
+
+    /// Every pair of touching clusters, ordered by (a, b), from the final
+    /// distances (never tentative ones).
+    std::vector<Connection> findConnections(const RoadmapGraph &graph, const Clustering &clustering);
+
+    /// The roadmap vertices of a bridge's path: centroid a ... u, v ... centroid b.
+    std::vector<Vertex> bridgePath(const Clustering &clustering, const ClusterBridge &bridge);
+} // namespace ctopprm

@@ -1,0 +1,54 @@
+#include "clustering/ConnectionPaths.h"
+
+#include "pipeline/Deformation.h"
+#include "pipeline/PathShortening.h"
+
+namespace ctopprm
+{
+    ConnectionPaths::ConnectionPaths(const Roadmap &roadmap, double uvdResolution, PlannerStatistics &statistics)
+        : roadmap_(roadmap), uvdResolution_(uvdResolution), statistics_(statistics)
+    {}
+
+    std::shared_ptr<const ompl::geometric::PathGeometric>
+    ConnectionPaths::path(const Clustering &clustering, const ClusterBridge &bridge,
+                          const ompl::base::PlannerTerminationCondition &ptc)
+    {
+        return shortened(bridgePath(clustering, bridge), ptc);
+    }
+
+    std::shared_ptr<const ompl::geometric::PathGeometric>
+    ConnectionPaths::shortened(const std::vector<Vertex> &vertices, const ompl::base::PlannerTerminationCondition &ptc)
+    {
+        const auto found = paths_.find(vertices);
+        if (found != paths_.end())
+            return found->second;
+        ompl::geometric::PathGeometric raw(roadmap_.spaceInformation());
+        for (Vertex v : vertices)
+            raw.append(roadmap_.state(v));
+        auto result = std::make_shared<const ompl::geometric::PathGeometric>(shortenPath(raw, uvdResolution_, ptc));
+        // An interrupted shortening is valid but unfinished: do not remember it.
+        if (!ptc)
+            paths_.emplace(vertices, result);
+        return result;
+    }
+
+    std::optional<bool> ConnectionPaths::deformable(const Clustering &clustering, const Connection &connection,
+                                                    const ompl::base::PlannerTerminationCondition &ptc)
+    {
+        auto key =
+            std::make_pair(bridgePath(clustering, connection.shortest), bridgePath(clustering, connection.longest));
+        if (key.first == key.second)
+            return true;
+        const auto found = deformable_.find(key);
+        if (found != deformable_.end())
+            return found->second;
+        const auto shortest = shortened(key.first, ptc);
+        const auto longest = shortened(key.second, ptc);
+        const auto answer = uvdDeformable(*shortest, *longest, uvdResolution_, ptc);
+        statistics_.add(Statistic::uvdChecks, 1);
+        // A shortening cut short by ptc gives paths that are not the connection's: forget both.
+        if (answer && !ptc)
+            deformable_.emplace(std::move(key), *answer);
+        return ptc ? std::nullopt : answer;
+    }
+} // namespace ctopprm

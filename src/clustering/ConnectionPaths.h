@@ -1,0 +1,49 @@
+#pragma once
+
+#include "clustering/Clustering.h"
+
+#include <ctopprm/PlannerStatistics.h>
+
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/geometric/PathGeometric.h>
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace ctopprm
+{
+    /// The paths of cluster connections (centroid ... u, v ... centroid),
+    /// shortened once and remembered by their roadmap vertices, and the UVD
+    /// answers between them. A clustering pass that leaves a pair of clusters
+    /// alone leaves its P_min and P_max unchanged, so nothing is checked twice.
+    /// Each UVD check it runs (cache hits not counted) is reported into the
+    /// statistics.
+    class ConnectionPaths
+    {
+    public:
+        ConnectionPaths(const Roadmap &roadmap, double uvdResolution, PlannerStatistics &statistics);
+
+        /// The shortened path of \p bridge under \p clustering.
+        std::shared_ptr<const ompl::geometric::PathGeometric> path(const Clustering &clustering,
+                                                                   const ClusterBridge &bridge,
+                                                                   const ompl::base::PlannerTerminationCondition &ptc);
+
+        /// Whether P_min and P_max of \p connection are UVD-deformable into each
+        /// other; nothing when \p ptc fired before the answer was known.
+        std::optional<bool> deformable(const Clustering &clustering, const Connection &connection,
+                                       const ompl::base::PlannerTerminationCondition &ptc);
+
+    private:
+        /// The path through \p vertices, shortened, from the cache when it is there.
+        std::shared_ptr<const ompl::geometric::PathGeometric>
+        shortened(const std::vector<Vertex> &vertices, const ompl::base::PlannerTerminationCondition &ptc);
+
+        const Roadmap &roadmap_;
+        double uvdResolution_;
+        PlannerStatistics &statistics_;
+        std::map<std::vector<Vertex>, std::shared_ptr<const ompl::geometric::PathGeometric>> paths_;
+        std::map<std::pair<std::vector<Vertex>, std::vector<Vertex>>, bool> deformable_;
+    };
+} // namespace ctopprm

@@ -1,0 +1,78 @@
+#include <ctopprm/comparison/BlockingSpheresPRM.h>
+
+#include <ctopprm/PlannerDataProperties.h>
+
+#include "comparison/BlockingSpheres.h"
+#include "pipeline/PlannerDataExport.h"
+#include "pipeline/Roadmap.h"
+
+#include <ompl/base/PlannerData.h>
+
+namespace ctopprm
+{
+    struct BlockingSpheresPRM::Run
+    {
+        Run(const ompl::base::SpaceInformationPtr &si, const ompl::base::State *start, const ompl::base::State *goal)
+            : roadmap(si, start, goal)
+        {}
+        Roadmap roadmap;
+        std::optional<RoadmapPath> shortest;
+        std::vector<bool> blocked;
+    };
+
+    BlockingSpheresPRM::BlockingSpheresPRM(const ompl::base::SpaceInformationPtr &si)
+        : PlannerWithSettings(si, "BlockingSpheres", false)
+    {}
+
+    BlockingSpheresPRM::~BlockingSpheresPRM() = default;
+
+    void BlockingSpheresPRM::releaseRun()
+    {
+        run_.reset();
+    }
+
+    bool BlockingSpheresPRM::buildRoadmap(const SolveContext &context)
+    {
+        run_ = std::make_unique<Run>(si_, context.start, context.goal);
+        run_->shortest = buildConnectedRoadmap(run_->roadmap, context.sampler, roadmapSettings(settings_), context.ptc);
+        context.statistics.set(Statistic::roadmapVertices, static_cast<double>(run_->roadmap.vertexCount()));
+        context.statistics.set(Statistic::roadmapEdges, static_cast<double>(run_->roadmap.edgeCount()));
+        return run_->shortest.has_value();
+    }
+
+    std::vector<ompl::geometric::PathGeometric> BlockingSpheresPRM::findRawPaths(const SolveContext &context)
+    {
+        const auto &roadmap = run_->roadmap;
+        run_->blocked.assign(roadmap.vertexCount(), false);
+        const auto checker = si_->getStateValidityChecker();
+        const auto found = findBlockedPaths(
+            roadmap, [&checker](const ompl::base::State *s) { return checker->clearance(s); }, settings_.maxPaths,
+            run_->blocked, context.ptc);
+        std::vector<ompl::geometric::PathGeometric> raw;
+        for (const auto &f : found)
+            raw.push_back(toPath(roadmap, f.path));
+        if (settings_.splice != 0)
+            for (const auto &p : splicePaths(roadmap, found, run_->blocked, context.ptc))
+                raw.push_back(toPath(roadmap, p));
+        return raw;
+    }
+
+    std::optional<ompl::geometric::PathGeometric> BlockingSpheresPRM::roadmapPath() const
+    {
+        return toPath(run_->roadmap, *run_->shortest);
+    }
+
+    void BlockingSpheresPRM::getPlannerData(ompl::base::PlannerData &data) const
+    {
+        Planner::getPlannerData(data);
+        if (!run_)
+            return;
+        const auto &roadmap = run_->roadmap;
+        const auto &g = roadmap.graph();
+        data.properties[property::vertexTag] = property::vertexTagBlocked;
+        addToPlannerData(
+            g, roadmap.start(), roadmap.goal(), data, [&](Vertex v) { return roadmap.state(v); },
+            [&](Vertex v) { return v < run_->blocked.size() && run_->blocked[v] ? 1 : 0; },
+            [&](RoadmapGraph::edge_descriptor e) { return g[e].length; });
+    }
+} // namespace ctopprm

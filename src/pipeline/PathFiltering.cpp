@@ -1,0 +1,89 @@
+#include "pipeline/PathFiltering.h"
+
+#include "pipeline/Deformation.h"
+#include "pipeline/PathShortening.h"
+
+#include <algorithm>
+
+namespace ctopprm
+{
+    namespace
+    {
+        void sortByLength(std::vector<ompl::geometric::PathGeometric> &paths)
+        {
+            std::stable_sort(paths.begin(), paths.end(),
+                             [](const auto &a, const auto &b) { return a.length() < b.length(); });
+        }
+    } // namespace
+
+    void pruneLong(std::vector<ompl::geometric::PathGeometric> &paths, double kappaS)
+    {
+        if (paths.empty())
+            return;
+        double shortest = paths.front().length();
+        for (const auto &p : paths)
+            shortest = std::min(shortest, p.length());
+        paths.erase(
+            std::remove_if(paths.begin(), paths.end(), [&](const auto &p) { return p.length() > kappaS * shortest; }),
+            paths.end());
+    }
+
+    std::vector<ompl::geometric::PathGeometric> keepDistinct(std::vector<ompl::geometric::PathGeometric> paths,
+                                                             double uvdResolution,
+                                                             const ompl::base::PlannerTerminationCondition &ptc,
+                                                             PlannerStatistics &statistics)
+    {
+        sortByLength(paths);
+        std::vector<ompl::geometric::PathGeometric> kept;
+        for (auto &candidate : paths)
+        {
+            bool distinct = true;
+            for (const auto &k : kept)
+            {
+                const auto deformable = uvdDeformable(candidate, k, uvdResolution, ptc);
+                statistics.add(Statistic::uvdChecks, 1);
+                if (!deformable)
+                    return kept;
+                if (*deformable)
+                {
+                    distinct = false;
+                    break;
+                }
+            }
+            if (ptc)
+                break;
+            if (distinct)
+                kept.push_back(std::move(candidate));
+        }
+        return kept;
+    }
+
+    std::vector<ompl::geometric::PathGeometric> filterPaths(std::vector<ompl::geometric::PathGeometric> paths,
+                                                            const FilterSettings &settings,
+                                                            const ompl::base::PlannerTerminationCondition &ptc,
+                                                            PlannerStatistics &statistics)
+    {
+        std::vector<ompl::geometric::PathGeometric> distinct;
+        const std::vector<ompl::geometric::PathGeometric> *input = &paths;
+        for (int round = 0; round < 2; ++round)
+        {
+            std::vector<ompl::geometric::PathGeometric> shortened;
+            for (const auto &p : *input)
+            {
+                if (ptc)
+                    return distinct;
+                shortened.push_back(shortenPath(p, settings.uvdResolution, ptc));
+            }
+            pruneLong(shortened, settings.kappaS);
+            auto kept = keepDistinct(std::move(shortened), settings.uvdResolution, ptc, statistics);
+            // An interrupted second round may have lost classes the first one kept.
+            if (ptc && round > 0)
+                return distinct;
+            distinct = std::move(kept);
+            input = &distinct;
+            if (ptc)
+                return distinct;
+        }
+        return distinct;
+    }
+} // namespace ctopprm

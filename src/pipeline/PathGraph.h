@@ -1,0 +1,54 @@
+#pragma once
+
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/geometric/PathGeometric.h>
+
+#include <boost/graph/adjacency_list.hpp>
+
+#include <memory>
+#include <vector>
+
+namespace ctopprm
+{
+    /// An edge of a path graph: a path between its two vertices.
+    struct PathGraphEdge
+    {
+        /// From the lower vertex index to the higher.
+        std::shared_ptr<const ompl::geometric::PathGeometric> path;
+        double length{0.0};
+    };
+
+    /// A graph whose edges are paths of the state space, searched for
+    /// start-goal paths: CTopPRM's cluster graph, the visibility planners'
+    /// guard-connector graph.
+    struct PathGraph
+    {
+        using Graph =
+            boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, boost::no_property, PathGraphEdge>;
+
+        Graph graph;
+        std::size_t start{0};
+        std::size_t goal{0};
+    };
+
+    /// A simple path of a path graph, as vertex indices, and its length.
+    struct GraphPath
+    {
+        std::vector<std::size_t> vertices;
+        double length{0.0};
+    };
+
+    /// findDistinctPaths of Algorithm 1: a depth-first search for the simple
+    /// paths from \p graph's start to its goal no longer than \p maxLength. A
+    /// path's visited set is its own, so a vertex is reused on other branches;
+    /// reaching the goal ends a branch; every hop's length is counted, the
+    /// last one included. start != goal. Stops after \p maxPaths paths or when
+    /// \p ptc fires.
+    std::vector<GraphPath> findSimplePaths(const PathGraph &graph, double maxLength, std::size_t maxPaths,
+                                           const ompl::base::PlannerTerminationCondition &ptc);
+
+    /// The state-space path of \p graphPath: its edges' paths joined end to end.
+    ompl::geometric::PathGeometric assemblePath(const ompl::base::SpaceInformationPtr &si, const PathGraph &graph,
+                                                const GraphPath &graphPath);
+} // namespace ctopprm

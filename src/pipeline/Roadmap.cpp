@@ -1,0 +1,141 @@
+#include "pipeline/Roadmap.h"
+
+#include "pipeline/SeededSampler.h"
+
+#include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
+#include <ompl/util/Console.h>
+
+#include <boost/graph/dijkstra_shortest_paths.hpp>
+#include <boost/property_map/function_property_map.hpp>
+
+#include <algorithm>
+#include <limits>
+#include <set>
+
+namespace ctopprm
+{
+    Roadmap::Roadmap(ompl::base::SpaceInformationPtr si, const ompl::base::State *start, const ompl::base::State *goal)
+        : si_(std::move(si))
+    {
+        start_ = addVertex(start);
+        goal_ = addVertex(goal);
+    }
+
+    Roadmap::~Roadmap()
+    {
+        for (auto v : boost::make_iterator_range(boost::vertices(graph_)))
+            si_->freeState(graph_[v].state);
+    }
+
+    Vertex Roadmap::addVertex(const ompl::base::State *state)
+    {
+        return boost::add_vertex(RoadmapVertex{si_->cloneState(state)}, graph_);
+    }
+
+    void Roadmap::addEdge(Vertex u, Vertex v)
+    {
+        boost::add_edge(u, v, RoadmapEdge{si_->distance(state(u), state(v))}, graph_);
+    }
+
+    std::optional<RoadmapPath> shortestPath(const Roadmap &roadmap, Vertex from, Vertex to,
+                                            const std::vector<bool> *blocked)
+    {
+        const auto &g = roadmap.graph();
+        std::vector<Vertex> parent(boost::num_vertices(g));
+        std::vector<double> distance(boost::num_vertices(g));
+        auto isBlocked = [&](Vertex v) { return blocked != nullptr && v != from && v != to && (*blocked)[v]; };
+        const auto weight =
+            boost::make_function_property_map<RoadmapGraph::edge_descriptor>([&](RoadmapGraph::edge_descriptor e) {
+                return isBlocked(boost::source(e, g)) || isBlocked(boost::target(e, g))
+                           ? std::numeric_limits<double>::infinity()
+                           : g[e].length;
+            });
+        boost::dijkstra_shortest_paths(
+            g, from, boost::predecessor_map(parent.data()).distance_map(distance.data()).weight_map(weight));
+        if (to != from && parent[to] == to)
+            return std::nullopt;
+        RoadmapPath path;
+        path.length = distance[to];
+        for (Vertex v = to; v != from; v = parent[v])
+            path.vertices.push_back(v);
+        path.vertices.push_back(from);
+        std::reverse(path.vertices.begin(), path.vertices.end());
+        return path;
+    }
+
+    struct RoadmapBuilder::Neighbours
+    {
+        ompl::NearestNeighborsGNATNoThreadSafety<Vertex> index;
+        std::set<std::pair<Vertex, Vertex>> tried; ///< motions already checked, (low, high)
+    };
+
+    RoadmapBuilder::RoadmapBuilder(Roadmap &roadmap, SeededSampler &sampler, const RoadmapSettings &settings)
+        : roadmap_(roadmap), sampler_(sampler), settings_(settings), neighbours_(std::make_unique<Neighbours>())
+    {
+        const auto si = roadmap_.spaceInformation();
+        neighbours_->index.setDistanceFunction([this, si](const Vertex &a, const Vertex &b) {
+            return si->distance(roadmap_.state(a), roadmap_.state(b));
+        });
+        for (Vertex v = 0; v < roadmap_.vertexCount(); ++v)
+            neighbours_->index.add(v);
+    }
+
+    RoadmapBuilder::~RoadmapBuilder() = default;
+
+    unsigned int RoadmapBuilder::grow(unsigned int count, const ompl::base::PlannerTerminationCondition &ptc)
+    {
+        const auto &si = roadmap_.spaceInformation();
+        const Vertex first = roadmap_.vertexCount();
+        ompl::base::State *candidate = si->allocState();
+        auto budget = static_cast<unsigned long long>(count) * settings_.samplingAttempts;
+        while (roadmap_.vertexCount() - first < count && sampleValid(sampler_, *si, candidate, budget, ptc))
+            neighbours_->index.add(roadmap_.addVertex(candidate));
+        si->freeState(candidate);
+
+        // Every vertex not yet joined tries its k nearest, so the first batch
+        // joins each sample (start and goal too) to its own nearest neighbours
+        // as the paper's roadmap does.
+        std::vector<Vertex> near;
+        for (; joined_ < roadmap_.vertexCount() && !ptc; ++joined_)
+        {
+            const Vertex v = joined_;
+            neighbours_->index.nearestK(v, settings_.neighbours + 1, near);
+            for (Vertex n : near)
+            {
+                if (n == v)
+                    continue;
+                const auto key = std::minmax(v, n);
+                if (!neighbours_->tried.insert(key).second)
+                    continue;
+                if (si->checkMotion(roadmap_.state(v), roadmap_.state(n)))
+                    roadmap_.addEdge(v, n);
+            }
+        }
+        return static_cast<unsigned int>(roadmap_.vertexCount() - first);
+    }
+
+    ompl::geometric::PathGeometric toPath(const Roadmap &roadmap, const RoadmapPath &path)
+    {
+        ompl::geometric::PathGeometric result(roadmap.spaceInformation());
+        for (Vertex v : path.vertices)
+            result.append(roadmap.state(v));
+        return result;
+    }
+
+    std::optional<RoadmapPath> buildConnectedRoadmap(Roadmap &roadmap, SeededSampler &sampler,
+                                                     const RoadmapSettings &settings,
+                                                     const ompl::base::PlannerTerminationCondition &ptc)
+    {
+        RoadmapBuilder builder(roadmap, sampler, settings);
+        std::optional<RoadmapPath> shortest;
+        for (unsigned int batch = settings.samples - 2; !ptc && !shortest; batch = settings.samples)
+        {
+            builder.grow(batch, ptc);
+            shortest = shortestPath(roadmap, roadmap.start(), roadmap.goal());
+            if (!shortest)
+                OMPL_DEBUG("roadmap: start and goal not connected with %zu vertices; growing it",
+                           roadmap.vertexCount());
+        }
+        return shortest;
+    }
+} // namespace ctopprm

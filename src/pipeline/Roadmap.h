@@ -1,0 +1,125 @@
+#pragma once
+
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/geometric/PathGeometric.h>
+
+#include <boost/graph/adjacency_list.hpp>
+
+#include <optional>
+#include <vector>
+
+namespace ctopprm
+{
+    class SeededSampler;
+
+    struct RoadmapVertex
+    {
+        ompl::base::State *state{nullptr};
+    };
+
+    struct RoadmapEdge
+    {
+        double length{0.0};
+    };
+
+    /// Undirected roadmap; vecS keeps vertex indices dense and the order of
+    /// every iteration fixed, so results repeat for a seed.
+    using RoadmapGraph =
+        boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, RoadmapVertex, RoadmapEdge>;
+    using Vertex = RoadmapGraph::vertex_descriptor;
+
+    /// The dense roadmap of one query, from its start and goal vertices on. Owns its states.
+    class Roadmap
+    {
+    public:
+        /// A roadmap of the two vertices \p start and \p goal (copied).
+        Roadmap(ompl::base::SpaceInformationPtr si, const ompl::base::State *start, const ompl::base::State *goal);
+        ~Roadmap();
+        Roadmap(const Roadmap &) = delete;
+        Roadmap &operator=(const Roadmap &) = delete;
+
+        /// Adds a copy of \p state.
+        Vertex addVertex(const ompl::base::State *state);
+        /// Adds an edge of the state-space length of u-v; the caller has checked the motion.
+        void addEdge(Vertex u, Vertex v);
+
+        Vertex start() const { return start_; }
+        Vertex goal() const { return goal_; }
+        const RoadmapGraph &graph() const { return graph_; }
+        const ompl::base::State *state(Vertex v) const { return graph_[v].state; }
+        std::size_t vertexCount() const { return boost::num_vertices(graph_); }
+        std::size_t edgeCount() const { return boost::num_edges(graph_); }
+        const ompl::base::SpaceInformationPtr &spaceInformation() const { return si_; }
+
+    private:
+        ompl::base::SpaceInformationPtr si_;
+        RoadmapGraph graph_;
+        Vertex start_;
+        Vertex goal_;
+    };
+
+    /// Shortest path between two vertices (Dijkstra) and its length.
+    struct RoadmapPath
+    {
+        std::vector<Vertex> vertices;
+        double length{0.0};
+    };
+    /// Vertices marked in \p blocked (when given) are left out, \p from and \p to excepted.
+    std::optional<RoadmapPath> shortestPath(const Roadmap &roadmap, Vertex from, Vertex to,
+                                            const std::vector<bool> *blocked = nullptr);
+
+    /// The states of \p path as an OMPL path.
+    ompl::geometric::PathGeometric toPath(const Roadmap &roadmap, const RoadmapPath &path);
+
+    /// What the roadmap stage needs of the planner's settings, filled by name.
+    struct RoadmapSettings
+    {
+        unsigned int samples{};          ///< vertices wanted, start and goal included
+        unsigned int neighbours{};       ///< k
+        unsigned int samplingAttempts{}; ///< draws per wanted vertex
+    };
+
+    /// The roadmap stage's settings from the fields of the same names of a
+    /// planner's settings struct \p S.
+    template <typename S> RoadmapSettings roadmapSettings(const S &settings)
+    {
+        RoadmapSettings roadmap;
+        roadmap.samples = settings.samples;
+        roadmap.neighbours = settings.neighbours;
+        roadmap.samplingAttempts = settings.samplingAttempts;
+        return roadmap;
+    }
+
+    /// Builds the dense roadmap of Algorithm 1, line 1: collision-free samples
+    /// joined to their k nearest neighbours by free straight motions
+    /// (si->checkMotion). Stops early when \p ptc fires.
+    class RoadmapBuilder
+    {
+    public:
+        RoadmapBuilder(Roadmap &roadmap, SeededSampler &sampler, const RoadmapSettings &settings);
+        ~RoadmapBuilder();
+
+        /// Adds up to \p count valid samples, then connects each vertex not yet
+        /// connected (at first the start and goal too) to its k nearest
+        /// vertices. Returns the number of vertices added.
+        unsigned int grow(unsigned int count, const ompl::base::PlannerTerminationCondition &ptc);
+
+    private:
+        struct Neighbours;
+
+        Roadmap &roadmap_;
+        SeededSampler &sampler_;
+        RoadmapSettings settings_;
+        std::unique_ptr<Neighbours> neighbours_;
+        Vertex joined_{0}; ///< vertices below this index have tried their neighbours
+    };
+
+    /// The roadmap stage of CTopPRM and the blocking-spheres planner: the
+    /// start, the goal and samples - 2 samples, grown by `samples` more
+    /// vertices at a time until start and goal are connected. Returns the
+    /// shortest start-goal path, or nothing when \p ptc fired first.
+    std::optional<RoadmapPath> buildConnectedRoadmap(Roadmap &roadmap, SeededSampler &sampler,
+                                                     const RoadmapSettings &settings,
+                                                     const ompl::base::PlannerTerminationCondition &ptc);
+} // namespace ctopprm

@@ -1,0 +1,137 @@
+#include "clustering/Clustering.h"
+
+#include "TestWorlds.h"
+
+#include <boost/graph/dijkstra_shortest_paths.hpp>
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+using namespace ctopprm;
+
+namespace
+{
+    RoadmapGraph randomGraph(std::size_t n, std::size_t edges, unsigned int seed)
+    {
+        std::mt19937 rng(seed);
+        std::uniform_int_distribution<std::size_t> pick(0, n - 1);
+        std::uniform_real_distribution<double> weight(0.1, 2.0);
+        RoadmapGraph g(n);
+        for (std::size_t i = 0; i < edges; ++i)
+        {
+            const auto u = pick(rng);
+            const auto v = pick(rng);
+            if (u != v)
+                boost::add_edge(u, v, RoadmapEdge{weight(rng)}, g);
+        }
+        return g;
+    }
+
+    std::vector<double> distancesFrom(const RoadmapGraph &g, Vertex source)
+    {
+        std::vector<double> d(boost::num_vertices(g));
+        boost::dijkstra_shortest_paths(g, source,
+                                       boost::distance_map(d.data()).weight_map(boost::get(&RoadmapEdge::length, g)));
+        return d;
+    }
+
+    /// Brute force: each vertex's nearest centroid from one Dijkstra per centroid.
+    void expectNearestCentroid(const RoadmapGraph &g, const Clustering &c)
+    {
+        std::vector<std::vector<double>> from;
+        for (Vertex centroid : c.centroids)
+            from.push_back(distancesFrom(g, centroid));
+        for (Vertex v = 0; v < boost::num_vertices(g); ++v)
+        {
+            double best = std::numeric_limits<double>::max();
+            for (const auto &d : from)
+                best = std::min(best, d[v]);
+            if (best == std::numeric_limits<double>::max())
+            {
+                EXPECT_EQ(c.cluster[v], Clustering::unreached);
+                continue;
+            }
+            ASSERT_NE(c.cluster[v], Clustering::unreached) << "vertex " << v;
+            EXPECT_NEAR(c.distance[v], best, 1e-9) << "vertex " << v;
+            EXPECT_NEAR(from[static_cast<std::size_t>(c.cluster[v])][v], best, 1e-9) << "vertex " << v;
+        }
+    }
+} // namespace
+
+TEST(Clustering, AssignsEachVertexToNearestCentroid)
+{
+    for (unsigned int seed = 1; seed <= 5; ++seed)
+    {
+        const auto g = randomGraph(200, 600, seed);
+        const auto c = clusterRoadmap(g, {0, 1, 57, 123});
+        expectNearestCentroid(g, c);
+    }
+}
+
+TEST(Clustering, IncrementalCentroidMatchesFullRecomputation)
+{
+    for (unsigned int seed = 1; seed <= 5; ++seed)
+    {
+        const auto g = randomGraph(300, 900, seed);
+        auto incremental = clusterRoadmap(g, {0, 1});
+        addCentroid(g, incremental, 42);
+        addCentroid(g, incremental, 7);
+        const auto full = clusterRoadmap(g, {0, 1, 42, 7});
+        EXPECT_EQ(incremental.cluster, full.cluster);
+        for (Vertex v = 0; v < boost::num_vertices(g); ++v)
+            EXPECT_DOUBLE_EQ(incremental.distance[v], full.distance[v]);
+        expectNearestCentroid(g, incremental);
+    }
+}
+
+//  A ring of six vertices, centroids 0 and 3; edge lengths on the edges:
+//
+//        1 --1-- 2
+//       /         \
+//      1           1
+//     /             \
+//    0               3
+//     \             /
+//      1           4
+//       \         /
+//        5 --4-- 4
+//
+//  The upper way is the shortest connection, the lower way the longest.
+TEST(Clustering, FindsShortestAndLongestConnectionBetweenTwoClusters)
+{
+    RoadmapGraph g(6);
+    auto edge = [&](Vertex u, Vertex v, double w) { boost::add_edge(u, v, RoadmapEdge{w}, g); };
+    edge(0, 1, 1);
+    edge(1, 2, 1);
+    edge(2, 3, 1);
+    edge(0, 5, 1);
+    edge(5, 4, 4);
+    edge(4, 3, 4);
+    const auto c = clusterRoadmap(g, {0, 3});
+    // Distances from {0, 3}: 1:1 (c0), 2:1 (c1), 5:1 (c0), 4:4 (c1, via 3).
+    EXPECT_EQ(c.cluster, (std::vector<int>{0, 0, 1, 1, 1, 0}));
+    const auto connections = findConnections(g, c);
+    ASSERT_EQ(connections.size(), 1u);
+    const auto &k = connections.front();
+    EXPECT_EQ(k.a, 0);
+    EXPECT_EQ(k.b, 1);
+    // Upper bridge 1-2: 1 + 1 + 1 = 3. Lower bridge 5-4: 1 + 4 + 4 = 9.
+    EXPECT_DOUBLE_EQ(k.shortest.cost, 3.0);
+    EXPECT_EQ(k.shortest.u, 1u);
+    EXPECT_EQ(k.shortest.v, 2u);
+    EXPECT_DOUBLE_EQ(k.longest.cost, 9.0);
+    EXPECT_EQ(k.longest.u, 5u);
+    EXPECT_EQ(k.longest.v, 4u);
+    EXPECT_EQ(bridgePath(c, k.shortest), (std::vector<Vertex>{0, 1, 2, 3}));
+    EXPECT_EQ(bridgePath(c, k.longest), (std::vector<Vertex>{0, 5, 4, 3}));
+}
+
+TEST(Clustering, LeavesUnreachableVerticesOutOfEveryCluster)
+{
+    RoadmapGraph g(4);
+    boost::add_edge(0, 1, RoadmapEdge{1.0}, g);
+    const auto c = clusterRoadmap(g, {0});
+    EXPECT_EQ(c.cluster, (std::vector<int>{0, 0, Clustering::unreached, Clustering::unreached}));
+    EXPECT_TRUE(findConnections(g, c).empty());
+}

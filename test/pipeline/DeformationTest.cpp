@@ -1,0 +1,85 @@
+#include "pipeline/Deformation.h"
+
+#include "TestWorlds.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+using namespace ctopprm;
+using test::planarWorld;
+using test::polyline;
+
+namespace
+{
+    const ompl::base::PlannerTerminationCondition never = ompl::base::plannerNonTerminatingCondition();
+
+    //  y
+    //  4 +-----------------+
+    //    |   b above       |
+    //  3 |  . ------- .    |
+    //    | /  +-----+  \   |
+    //  2 S    |  X  |    G |
+    //    | \  +-----+  /   |
+    //  1 |  . ------- .    |
+    //    |   a below       |
+    //  0 +-----------------+ x
+    //    0  1  2   3  4   5
+    const test::Rect box{1.5, 1.5, 3.5, 2.5};
+} // namespace
+
+TEST(Deformation, PathsAroundOneObstacleOnEitherSideAreNotDeformable)
+{
+    const auto si = planarWorld(5, 4, {box});
+    const auto below = polyline(si, {{0.5, 2}, {1, 1}, {4, 1}, {4.5, 2}});
+    const auto above = polyline(si, {{0.5, 2}, {1, 3}, {4, 3}, {4.5, 2}});
+    ASSERT_TRUE(below.check());
+    ASSERT_TRUE(above.check());
+    EXPECT_EQ(uvdDeformable(below, above, 0.05, never), false);
+    EXPECT_EQ(uvdDeformable(above, below, 0.05, never), false);
+}
+
+TEST(Deformation, PathsOnTheSameSideAreDeformable)
+{
+    const auto si = planarWorld(5, 4, {box});
+    const auto low = polyline(si, {{0.5, 2}, {1, 0.5}, {4, 0.5}, {4.5, 2}});
+    const auto high = polyline(si, {{0.5, 2}, {1.2, 1.2}, {3.8, 1.2}, {4.5, 2}});
+    EXPECT_EQ(uvdDeformable(low, high, 0.05, never), true);
+    EXPECT_EQ(uvdDeformable(low, low, 0.05, never), true);
+}
+
+TEST(Deformation, CoarseToFineOrderVisitsEveryIndexOnceEndsFirst)
+{
+    for (std::size_t n : {1u, 2u, 3u, 7u, 8u, 9u, 100u})
+    {
+        auto order = coarseToFineOrder(n);
+        ASSERT_EQ(order.size(), n);
+        EXPECT_EQ(order.front(), 0u);
+        std::sort(order.begin(), order.end());
+        for (std::size_t i = 0; i < n; ++i)
+            EXPECT_EQ(order[i], i);
+    }
+    // For 9 fractions: the ends and the middle first, then the quarters.
+    const std::vector<std::size_t> nine{0, 8, 4, 2, 6, 1, 3, 5, 7};
+    EXPECT_EQ(coarseToFineOrder(9), nine);
+}
+
+//  Two taut paths round the same corner C of a block, one a little longer:
+//  at equal arc-length fractions one is past C while the other is not, and
+//  the chord between them cuts the corner. They are one class all the same.
+//
+//  y 3 +------------------+
+//      |        C .       |
+//  2   | S ----' +--+ '-- G
+//      |         |XX|     |
+//  0   +---------+--+-----+ x
+TEST(Deformation, TautPathsRoundTheSameCornerAreDeformable)
+{
+    const auto si = planarWorld(10, 3, {{4, 0, 5, 2}}, 0.001);
+    const auto a = polyline(si, {{0.5, 1.5}, {4, 2.02}, {5, 2.02}, {9.5, 1.5}});
+    const auto b = polyline(si, {{0.5, 1.5}, {2, 1.7}, {4, 2.05}, {5, 2.05}, {9.5, 1.5}});
+    ASSERT_TRUE(a.check());
+    ASSERT_TRUE(b.check());
+    EXPECT_EQ(uvdDeformable(a, b, 0.05, never), true);
+    EXPECT_EQ(uvdDeformable(b, a, 0.05, never), true);
+}

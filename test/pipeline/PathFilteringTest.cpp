@@ -1,0 +1,98 @@
+#include "pipeline/PathFiltering.h"
+
+#include "TestWorlds.h"
+#include "pipeline/Deformation.h"
+
+#include <gtest/gtest.h>
+
+using namespace ctopprm;
+
+namespace
+{
+    FilterSettings filter(double kappaS, double uvdResolution)
+    {
+        FilterSettings f;
+        f.kappaS = kappaS;
+        f.uvdResolution = uvdResolution;
+        return f;
+    }
+
+    const ompl::base::PlannerTerminationCondition never = ompl::base::plannerNonTerminatingCondition();
+
+    //  y
+    //  6 +------------------------+
+    //    |   high ..........      |
+    //  4 |  .             .       |
+    //    | /  +--------+   \      |
+    //  3 S    |   X    |    G     |
+    //    | \  +--------+   /      |
+    //  2 |  '  low (two copies) ' |
+    //  0 +------------------------+ x
+    //    0    2        6    8
+    ompl::base::SpaceInformationPtr world()
+    {
+        return test::planarWorld(8, 6, {{2, 2.5, 6, 3.5}}, 0.0005);
+    }
+} // namespace
+
+TEST(PathFiltering, PrunesPathsLongerThanKappaSTimesTheShortest)
+{
+    const auto si = world();
+    std::vector<ompl::geometric::PathGeometric> paths{test::polyline(si, {{0, 0}, {4, 0}}),
+                                                      test::polyline(si, {{0, 0}, {2, 0}, {4, 0}}),
+                                                      test::polyline(si, {{0, 0}, {2, 1.5}, {4, 0}})};
+    pruneLong(paths, 1.2);
+    ASSERT_EQ(paths.size(), 2u); // lengths 4, 4 kept; 5 > 4.8 dropped
+    for (const auto &p : paths)
+        EXPECT_NEAR(p.length(), 4.0, 1e-12);
+}
+
+TEST(PathFiltering, KeepsTheShortestOfEachClass)
+{
+    const auto si = world();
+    const auto lowLong = test::polyline(si, {{1, 3}, {1.5, 0.5}, {6.5, 0.5}, {7, 3}});
+    const auto lowShort = test::polyline(si, {{1, 3}, {1.8, 2.2}, {6.2, 2.2}, {7, 3}});
+    const auto high = test::polyline(si, {{1, 3}, {1.8, 4.5}, {6.2, 4.5}, {7, 3}});
+    PlannerStatistics statistics;
+    const auto kept = keepDistinct({lowLong, high, lowShort}, 0.05, never, statistics);
+    ASSERT_EQ(kept.size(), 2u);
+    EXPECT_NEAR(kept[0].length(), lowShort.length(), 1e-12);
+    EXPECT_NEAR(kept[1].length(), high.length(), 1e-12);
+    // lowShort is checked against nothing, high against lowShort, lowLong against lowShort only.
+    EXPECT_EQ(statistics[Statistic::uvdChecks], 2.0);
+}
+
+TEST(PathFiltering, ReturnsDistinctSortedShortenedPathsWithinKappaS)
+{
+    const auto si = world();
+    std::vector<ompl::geometric::PathGeometric> raw{
+        test::polyline(si, {{1, 3}, {1, 5.5}, {7, 5.5}, {7, 3}}),
+        test::polyline(si, {{1, 3}, {1.5, 0.5}, {6.5, 0.5}, {7, 3}}),
+        test::polyline(si, {{1, 3}, {1.5, 1}, {4, 0.2}, {6.5, 1}, {7, 3}}),
+        // a loop around the box: far longer than kappa_s x the shortest once shortened
+        test::polyline(si, {{1, 3}, {1, 5.5}, {7, 5.5}, {7, 0.5}, {1, 0.5}, {1, 2}, {6.5, 2}, {7, 3}})};
+    for (const auto &p : raw)
+        ASSERT_TRUE(p.check());
+    PlannerStatistics statistics;
+    const auto result = filterPaths(raw, filter(1.5, 0.05), never, statistics);
+    ASSERT_EQ(result.size(), 2u);
+    EXPECT_LE(result[0].length(), result[1].length());
+    EXPECT_LE(result[1].length(), 1.5 * result[0].length());
+    EXPECT_EQ(uvdDeformable(result[0], result[1], 0.05, never), false);
+    for (const auto &p : result)
+    {
+        EXPECT_TRUE(p.check());
+        EXPECT_EQ(test::xy(p.getState(0)), std::make_pair(1.0, 3.0));
+        EXPECT_EQ(test::xy(p.getState(static_cast<unsigned int>(p.getStateCount() - 1))), std::make_pair(7.0, 3.0));
+    }
+}
+
+TEST(PathFiltering, ReturnsNothingUnfinishedWhenStoppedAtOnce)
+{
+    const auto si = world();
+    const auto stop = ompl::base::PlannerTerminationCondition([] { return true; });
+    PlannerStatistics statistics;
+    EXPECT_TRUE(
+        filterPaths({test::polyline(si, {{1, 3}, {1, 5.5}, {7, 5.5}, {7, 3}})}, filter(1.5, 0.05), stop, statistics)
+            .empty());
+}

@@ -1,0 +1,106 @@
+#include "pipeline/PathGraph.h"
+
+#include "TestWorlds.h"
+
+#include <gtest/gtest.h>
+
+using namespace ctopprm;
+
+namespace
+{
+    const ompl::base::PlannerTerminationCondition never = ompl::base::plannerNonTerminatingCondition();
+
+    //  Path graph, edge lengths in brackets; start 0, goal 1:
+    //
+    //        2
+    //   [1] / \ [1]
+    //      0   1          0-2-1: 2     0-3-1: 4     0-1: 5
+    //   [2] \ / [2]       0-2-3-1: 1 + 1 + 2 = 4 (via 2-3 [1])
+    //        3            0-3-2-1: 2 + 1 + 1 = 4
+    //    and 0 --[5]-- 1
+    PathGraph diamond()
+    {
+        PathGraph g;
+        g.graph = PathGraph::Graph(4);
+        g.start = 0;
+        g.goal = 1;
+        auto edge = [&](std::size_t a, std::size_t b, double length) {
+            boost::add_edge(a, b, PathGraphEdge{nullptr, length}, g.graph);
+        };
+        edge(0, 2, 1);
+        edge(2, 1, 1);
+        edge(0, 3, 2);
+        edge(3, 1, 2);
+        edge(2, 3, 1);
+        edge(0, 1, 5);
+        return g;
+    }
+
+    std::multiset<std::vector<std::size_t>> routes(const std::vector<GraphPath> &paths)
+    {
+        std::multiset<std::vector<std::size_t>> r;
+        for (const auto &p : paths)
+            r.insert(p.vertices);
+        return r;
+    }
+} // namespace
+
+TEST(PathGraph, FindsEverySimplePathWithinTheBound)
+{
+    const auto paths = findSimplePaths(diamond(), 100.0, 1000, never);
+    const std::multiset<std::vector<std::size_t>> expected{{0, 2, 1}, {0, 3, 1}, {0, 1}, {0, 2, 3, 1}, {0, 3, 2, 1}};
+    EXPECT_EQ(routes(paths), expected);
+    for (const auto &p : paths)
+        if (p.vertices == std::vector<std::size_t>{0, 2, 3, 1})
+            EXPECT_DOUBLE_EQ(p.length, 4.0);
+}
+
+TEST(PathGraph, LengthBoundCountsTheFinalHop)
+{
+    // Bound 3.5: 0-2-1 (2) passes; 0-3-1 (4) fails only on its final hop; 0-1 (5) fails.
+    const auto paths = findSimplePaths(diamond(), 3.5, 1000, never);
+    EXPECT_EQ(routes(paths), (std::multiset<std::vector<std::size_t>>{{0, 2, 1}}));
+}
+
+TEST(PathGraph, KeepsSearchingSiblingsAfterReachingTheGoal)
+{
+    // Reaching the goal from 2 must not end the search at 2's other neighbours.
+    const auto paths = findSimplePaths(diamond(), 4.0, 1000, never);
+    EXPECT_EQ(routes(paths),
+              (std::multiset<std::vector<std::size_t>>{{0, 2, 1}, {0, 3, 1}, {0, 2, 3, 1}, {0, 3, 2, 1}}));
+}
+
+TEST(PathGraph, SearchesFromTheGraphsOwnStartAndGoal)
+{
+    auto g = diamond();
+    g.start = 2;
+    g.goal = 3;
+    // 2-3, 2-0-3, 2-1-3, 2-0-1-3, 2-1-0-3.
+    EXPECT_EQ(routes(findSimplePaths(g, 100.0, 1000, never)),
+              (std::multiset<std::vector<std::size_t>>{{2, 3}, {2, 0, 3}, {2, 1, 3}, {2, 0, 1, 3}, {2, 1, 0, 3}}));
+}
+
+TEST(PathGraph, StopsAtTheRawPathLimit)
+{
+    EXPECT_EQ(findSimplePaths(diamond(), 100.0, 2, never).size(), 2u);
+}
+
+TEST(PathGraph, AssemblesEdgePathsReversingThoseStoredBackwards)
+{
+    const auto si = test::planarWorld(10, 10, {});
+    //  vertex 0 (1,1) -- vertex 2 (5,1) -- vertex 1 (5,5); the edge paths
+    //  are stored from the lower vertex index to the higher.
+    PathGraph g;
+    g.graph = PathGraph::Graph(3);
+    g.start = 0;
+    g.goal = 1;
+    auto p02 = std::make_shared<ompl::geometric::PathGeometric>(test::polyline(si, {{1, 1}, {3, 0.5}, {5, 1}}));
+    auto p12 = std::make_shared<ompl::geometric::PathGeometric>(test::polyline(si, {{5, 5}, {5, 1}}));
+    boost::add_edge(0, 2, PathGraphEdge{p02, p02->length()}, g.graph);
+    boost::add_edge(1, 2, PathGraphEdge{p12, p12->length()}, g.graph);
+    const auto path = assemblePath(si, g, GraphPath{{0, 2, 1}, 0.0});
+    ASSERT_EQ(path.getStateCount(), 4u);
+    EXPECT_EQ(test::xy(path.getState(0)), std::make_pair(1.0, 1.0));
+    EXPECT_EQ(test::xy(path.getState(2)), std::make_pair(5.0, 1.0));
+    EXPECT_EQ(test::xy(path.getState(3)), std::make_pair(5.0, 5.0));
+}

@@ -1,0 +1,111 @@
+#include "pipeline/Roadmap.h"
+
+#include "TestWorlds.h"
+#include "pipeline/SeededSampler.h"
+
+#include <gtest/gtest.h>
+
+using namespace ctopprm;
+
+namespace
+{
+    const ompl::base::PlannerTerminationCondition never = ompl::base::plannerNonTerminatingCondition();
+
+    //  y
+    //  4 +--------------+
+    //    |    |    |    |     two walls with one gap each
+    //  3 |    |    |    |
+    //    S    |    |    G
+    //  1 |         |    |
+    //  0 +--------------+ x
+    //    0    2    3    5
+    ompl::base::SpaceInformationPtr world()
+    {
+        return test::planarWorld(5, 4, {{1.9, 1.2, 2.1, 4}, {2.9, 0, 3.1, 2.8}});
+    }
+
+    /// The query of every test: across the world at mid height.
+    ompl::geometric::PathGeometric query(const ompl::base::SpaceInformationPtr &si)
+    {
+        return test::polyline(si, {{0.3, 2}, {4.7, 2}});
+    }
+
+    RoadmapSettings settings(unsigned int neighbours, unsigned int samplingAttempts)
+    {
+        RoadmapSettings s;
+        s.neighbours = neighbours;
+        s.samplingAttempts = samplingAttempts;
+        return s;
+    }
+} // namespace
+
+TEST(Roadmap, JoinsEachSampleToAtMostKNearestByFreeMotions)
+{
+    const auto si = world();
+    const auto ends = query(si);
+    Roadmap roadmap(si, ends.getState(0), ends.getState(1));
+    SeededSampler sampler(si, 7);
+    RoadmapBuilder builder(roadmap, sampler, settings(8, 100));
+    EXPECT_EQ(builder.grow(298, never), 298u);
+    ASSERT_EQ(roadmap.vertexCount(), 300u);
+    const auto &g = roadmap.graph();
+    for (auto v : boost::make_iterator_range(boost::vertices(g)))
+        EXPECT_TRUE(si->isValid(roadmap.state(v)));
+    for (auto e : boost::make_iterator_range(boost::edges(g)))
+    {
+        const auto *a = roadmap.state(boost::source(e, g));
+        const auto *b = roadmap.state(boost::target(e, g));
+        EXPECT_TRUE(si->checkMotion(a, b));
+        EXPECT_DOUBLE_EQ(g[e].length, si->distance(a, b));
+    }
+    // Each vertex tried its own 8 nearest; others may have tried it too.
+    EXPECT_LE(roadmap.edgeCount(), 300u * 8u);
+    EXPECT_GT(roadmap.edgeCount(), 300u * 2u);
+}
+
+TEST(Roadmap, ShortestPathThreadsBothGaps)
+{
+    const auto si = world();
+    const auto ends = query(si);
+    Roadmap roadmap(si, ends.getState(0), ends.getState(1));
+    SeededSampler sampler(si, 3);
+    RoadmapBuilder builder(roadmap, sampler, settings(10, 100));
+    builder.grow(398, never);
+    const auto path = shortestPath(roadmap, roadmap.start(), roadmap.goal());
+    ASSERT_TRUE(path);
+    EXPECT_EQ(path->vertices.front(), roadmap.start());
+    EXPECT_EQ(path->vertices.back(), roadmap.goal());
+    double length = 0.0;
+    for (std::size_t i = 0; i + 1 < path->vertices.size(); ++i)
+    {
+        const auto *a = roadmap.state(path->vertices[i]);
+        const auto *b = roadmap.state(path->vertices[i + 1]);
+        EXPECT_TRUE(si->checkMotion(a, b));
+        length += si->distance(a, b);
+    }
+    EXPECT_NEAR(path->length, length, 1e-9);
+    // Under the first wall (y < 1.2) and over the second (y > 2.8) at least.
+    EXPECT_GT(path->length, 4.4 + 1.0);
+}
+
+TEST(Roadmap, NoPathBetweenSeparatedRegions)
+{
+    const auto si = test::planarWorld(5, 4, {{2, 0, 3, 4}});
+    const auto ends = query(si);
+    Roadmap roadmap(si, ends.getState(0), ends.getState(1));
+    SeededSampler sampler(si, 1);
+    RoadmapBuilder builder(roadmap, sampler, settings(8, 100));
+    builder.grow(98, never);
+    EXPECT_FALSE(shortestPath(roadmap, roadmap.start(), roadmap.goal()));
+}
+
+TEST(Roadmap, GivesUpAfterTheSamplingAttemptsInABlockedSpace)
+{
+    const auto si = test::planarWorld(5, 4, {{-1, -1, 6, 5}});
+    const auto ends = query(si);
+    Roadmap roadmap(si, ends.getState(0), ends.getState(1));
+    SeededSampler sampler(si, 1);
+    RoadmapBuilder builder(roadmap, sampler, settings(8, 10));
+    EXPECT_EQ(builder.grow(100, never), 0u);
+    EXPECT_EQ(roadmap.vertexCount(), 2u);
+}
