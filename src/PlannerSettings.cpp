@@ -2,7 +2,6 @@
 
 #include <charconv>
 #include <cmath>
-#include <limits>
 #include <locale>
 #include <sstream>
 
@@ -26,10 +25,8 @@ namespace ctopprm
             throw std::invalid_argument("setting " + name + ": '" + text + "' is not a number");
         if (!std::isfinite(value))
             throw std::invalid_argument("setting " + name + ": '" + text + "' is not a finite number");
-        if (integral && (value != std::floor(value) || value < 0 ||
-                         value > static_cast<double>(std::numeric_limits<unsigned int>::max())))
-            throw std::invalid_argument("setting " + name + ": '" + text + "' is not a whole number in [0, " +
-                                        std::to_string(std::numeric_limits<unsigned int>::max()) + "]");
+        if (integral && value != std::floor(value))
+            throw std::invalid_argument("setting " + name + ": '" + text + "' is not a whole number");
         return value;
     }
 

@@ -34,9 +34,11 @@ add_executable(ctopprm_scene_tests
   scene/PaperScenesTest.cpp
   scene/ScenePlanningTest.cpp
   scene/ComparisonPlannersTest.cpp
+  scene/ExpectedPathsTest.cpp
   BenchmarkTest.cpp)
 target_include_directories(ctopprm_scene_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_compile_definitions(ctopprm_scene_tests PRIVATE CTOPPRM_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
+target_compile_definitions(ctopprm_scene_tests PRIVATE CTOPPRM_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
+  CTOPPRM_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(ctopprm_scene_tests PRIVATE ctopprm_scene GTest::gtest_main)
 gtest_discover_tests(ctopprm_scene_tests DISCOVERY_TIMEOUT 60)
 

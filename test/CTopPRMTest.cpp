@@ -19,22 +19,10 @@ namespace og = ompl::geometric;
 
 namespace
 {
-    //  y
-    //  6 +------------------------------+
-    //    |                              |
-    //  4 |        +-------------+       |   one block between start and
-    //    S        |      X      |       G   goal: two ways, above and below
-    //  2 |        +-------------+       |
-    //    |                              |
-    //  0 +------------------------------+ x
-    //    0        3             7      10
+    /// test::blockProblem() with a seeded CTopPRM.
     og::SimpleSetupPtr blockWorld(unsigned int seed)
     {
-        auto ss = std::make_shared<og::SimpleSetup>(test::planarWorld(10, 6, {{3, 2, 7, 4}}, 0.02));
-        const auto ends = test::polyline(ss->getSpaceInformation(), {{0.5, 3}, {9.5, 3}});
-        ob::ScopedState<> start(ss->getStateSpace(), ends.getState(0));
-        ob::ScopedState<> goal(ss->getStateSpace(), ends.getState(1));
-        ss->setStartAndGoalStates(start, goal);
+        auto ss = test::blockProblem();
         auto planner = std::make_shared<CTopPRM>(ss->getSpaceInformation());
         planner->params().setParam("seed", std::to_string(seed));
         planner->params().setParam("samples", "300");

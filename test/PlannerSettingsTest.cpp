@@ -4,7 +4,7 @@
 
 using namespace ctopprm;
 
-TEST(CTopPRMSettings, DefaultsAreThePapersWindowsSettingsAndValid)
+TEST(PlannerSettings, DefaultsAreThePapersWindowsSettingsAndValid)
 {
     const CTopPRMSettings s;
     EXPECT_EQ(s.samples, 500u);
@@ -15,7 +15,7 @@ TEST(CTopPRMSettings, DefaultsAreThePapersWindowsSettingsAndValid)
     EXPECT_NO_THROW(s.validate());
 }
 
-TEST(CTopPRMSettings, SetsAndGetsByParameterName)
+TEST(PlannerSettings, SetsAndGetsByParameterName)
 {
     CTopPRMSettings s;
     setSetting(s, "kappa_s", "1.75");
@@ -26,7 +26,7 @@ TEST(CTopPRMSettings, SetsAndGetsByParameterName)
     EXPECT_EQ(settingNames<CTopPRMSettings>().size(), 11u);
 }
 
-TEST(CTopPRMSettings, RejectsBadValuesWithTheirName)
+TEST(PlannerSettings, RejectsBadValuesWithTheirName)
 {
     CTopPRMSettings s;
     auto message = [&](const std::string &name, const std::string &value) {
@@ -41,7 +41,7 @@ TEST(CTopPRMSettings, RejectsBadValuesWithTheirName)
         return std::string("no error");
     };
     EXPECT_NE(message("kappa_s", "0.5").find("kappa_s"), std::string::npos);
-    EXPECT_NE(message("samples", "-3").find("is not a whole number"), std::string::npos);
+    EXPECT_NE(message("samples", "-3").find("-3 is outside [3, 1e+07]"), std::string::npos);
     EXPECT_NE(message("samples", "2.5").find("samples"), std::string::npos);
     EXPECT_NE(message("kappa_p", "nan").find("kappa_p"), std::string::npos);
     EXPECT_NE(message("kappa_p", "fast").find("not a number"), std::string::npos);

@@ -8,6 +8,7 @@
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/SimpleSetup.h>
 
 #include <utility>
 #include <vector>
@@ -60,6 +61,35 @@ namespace ctopprm::test
         }
         si->freeState(s);
         return path;
+    }
+
+    //  y
+    //  6 +------------------------------+
+    //    |                              |
+    //  4 |        +-------------+       |   one block between start and
+    //    S        |      X      |       G   goal: two ways, above and below
+    //  2 |        +-------------+       |
+    //    |                              |
+    //  0 +------------------------------+ x
+    //    0        3             7      10
+    /// The block world as an OMPL problem, without a planner.
+    inline ompl::geometric::SimpleSetupPtr blockProblem()
+    {
+        auto ss = std::make_shared<ompl::geometric::SimpleSetup>(planarWorld(10, 6, {{3, 2, 7, 4}}, 0.02));
+        const auto ends = polyline(ss->getSpaceInformation(), {{0.5, 3}, {9.5, 3}});
+        ompl::base::ScopedState<> start(ss->getStateSpace(), ends.getState(0));
+        ompl::base::ScopedState<> goal(ss->getStateSpace(), ends.getState(1));
+        ss->setStartAndGoalStates(start, goal);
+        return ss;
+    }
+
+    /// One state at (x, y) of a planar world; the caller frees it.
+    inline ompl::base::State *point(const ompl::base::SpaceInformationPtr &si, double x, double y)
+    {
+        ompl::base::State *s = si->allocState();
+        s->as<ompl::base::RealVectorStateSpace::StateType>()->values[0] = x;
+        s->as<ompl::base::RealVectorStateSpace::StateType>()->values[1] = y;
+        return s;
     }
 
     inline std::pair<double, double> xy(const ompl::base::State *s)

@@ -35,9 +35,10 @@ namespace ctopprm
     void checkSettingRange(const std::string &name, double value, double min, double max);
 
     /// \p text as a number for setting \p name: the whole text must be one
-    /// decimal number ("500", "5e2", "0.25"); with \p integral it must also be
-    /// a whole number in [0, 2^32 - 1]. Throws std::invalid_argument naming the
-    /// setting and the text. The one parser of every number a user types.
+    /// finite decimal number ("500", "5e2", "0.25"); with \p integral it must
+    /// also be a whole number. Throws std::invalid_argument naming the setting
+    /// and the text. The one parser of every number a user types; the range
+    /// is checked by checkSettingRange().
     double parseSettingNumber(const std::string &name, const std::string &text, bool integral);
 
     /// \p value as the shortest text that parses back to it exactly.
@@ -57,7 +58,8 @@ namespace ctopprm
         return found;
     }
 
-    /// The value of setting \p name parsed strictly from \p text and checked against \p field's range.
+    /// The value of setting \p name parsed strictly from \p text and checked
+    /// against \p field's range (which lies within T's, so the cast is exact).
     template <typename S, typename T> T parseSetting(const SettingField<S, T> &field, const std::string &text)
     {
         const double parsed = parseSettingNumber(field.name, text, std::is_integral_v<T>);

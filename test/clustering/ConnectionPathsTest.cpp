@@ -1,1 +1,60 @@
+#include "clustering/ConnectionPaths.h"
+
+#include "DiamondRoadmap.h"
+
 #include <gtest/gtest.h>
+
+using namespace ctopprm;
+
+namespace
+{
+    const ompl::base::PlannerTerminationCondition never = ompl::base::plannerNonTerminatingCondition();
+} // namespace
+
+TEST(ConnectionPaths, AConnectionRoundBothSidesOfTheBlockIsNotDeformableAndCheckedOnce)
+{
+    test::DiamondRoadmap w;
+    const auto clustering = clusterRoadmap(w.roadmap->graph(), {w.roadmap->start(), w.roadmap->goal()});
+    const auto connections = findConnections(w.roadmap->graph(), clustering);
+    ASSERT_EQ(connections.size(), 1u);
+    EXPECT_EQ(connections[0].shortest.u, test::DiamondRoadmap::a);
+    EXPECT_EQ(connections[0].longest.u, test::DiamondRoadmap::b);
+    PlannerStatistics statistics;
+    ConnectionPaths paths(*w.roadmap, 0.05, statistics);
+    EXPECT_EQ(paths.deformable(clustering, connections[0], never), false);
+    EXPECT_EQ(statistics[Statistic::uvdChecks], 1.0);
+    EXPECT_EQ(paths.deformable(clustering, connections[0], never), false);
+    EXPECT_EQ(statistics[Statistic::uvdChecks], 1.0) << "the answer is remembered";
+}
+
+TEST(ConnectionPaths, AnInterruptedCheckHasNoAnswerAndIsNotRemembered)
+{
+    test::DiamondRoadmap w;
+    const auto clustering = clusterRoadmap(w.roadmap->graph(), {w.roadmap->start(), w.roadmap->goal()});
+    const auto connections = findConnections(w.roadmap->graph(), clustering);
+    PlannerStatistics statistics;
+    ConnectionPaths paths(*w.roadmap, 0.05, statistics);
+    const ompl::base::PlannerTerminationCondition stop([] { return true; });
+    EXPECT_EQ(paths.deformable(clustering, connections[0], stop), std::nullopt);
+    EXPECT_EQ(paths.deformable(clustering, connections[0], never), false);
+}
+
+TEST(ConnectionPaths, ABridgesPathRunsCentroidToCentroidShortenedAndFree)
+{
+    test::DiamondRoadmap w;
+    const auto clustering = clusterRoadmap(w.roadmap->graph(), {w.roadmap->start(), w.roadmap->goal()});
+    const auto connections = findConnections(w.roadmap->graph(), clustering);
+    PlannerStatistics statistics;
+    ConnectionPaths paths(*w.roadmap, 0.05, statistics);
+    const auto path = paths.path(clustering, connections[0].shortest, never);
+    ASSERT_GE(path->getStateCount(), 2u);
+    EXPECT_TRUE(path->check());
+    EXPECT_EQ(test::xy(path->getState(0)), std::make_pair(0.5, 3.0));
+    EXPECT_EQ(test::xy(path->getState(static_cast<unsigned int>(path->getStateCount() - 1))), std::make_pair(9.5, 3.0));
+    // Shorter than S-A-G, and no shorter than the taut string over the block's corners (3, 4) and (7, 4).
+    const double taut = std::hypot(2.5, 1.0) + 4.0 + std::hypot(2.5, 1.0);
+    EXPECT_LT(path->length(), w.roadmap->graph()[boost::edge(0, 2, w.roadmap->graph()).first].length +
+                                  w.roadmap->graph()[boost::edge(2, 1, w.roadmap->graph()).first].length);
+    EXPECT_GE(path->length(), taut - 1e-9);
+    EXPECT_EQ(paths.path(clustering, connections[0].shortest, never), path) << "shortened once";
+}

@@ -1,1 +1,43 @@
+#include "pipeline/PathSampling.h"
+
+#include "TestWorlds.h"
+
 #include <gtest/gtest.h>
+
+using namespace ctopprm;
+
+TEST(PathSampling, SamplesEvenlyByArcLengthAcrossCorners)
+{
+    const auto si = test::planarWorld(5, 5, {});
+    StateList out(si);
+    sampleByArcLength(test::polyline(si, {{0, 0}, {2, 0}, {2, 2}}), 5, out);
+    ASSERT_EQ(out.size(), 5u);
+    const std::vector<std::pair<double, double>> expected{{0, 0}, {1, 0}, {2, 0}, {2, 1}, {2, 2}};
+    for (std::size_t i = 0; i < 5; ++i)
+    {
+        EXPECT_NEAR(test::xy(out[i]).first, expected[i].first, 1e-12) << i;
+        EXPECT_NEAR(test::xy(out[i]).second, expected[i].second, 1e-12) << i;
+    }
+}
+
+TEST(PathSampling, DensifyKeepsTheVerticesAndSplitsEachSegment)
+{
+    const auto si = test::planarWorld(5, 5, {});
+    const auto dense = densify(test::polyline(si, {{0, 0}, {1, 0}, {1, 0.5}}), 0.3);
+    // ceil(1 / 0.3) = 4 pieces, then ceil(0.5 / 0.3) = 2.
+    ASSERT_EQ(dense.getStateCount(), 7u);
+    EXPECT_EQ(test::xy(dense.getState(1)), std::make_pair(0.25, 0.0));
+    EXPECT_EQ(test::xy(dense.getState(4)), std::make_pair(1.0, 0.0));
+    EXPECT_EQ(test::xy(dense.getState(5)), std::make_pair(1.0, 0.25));
+    EXPECT_EQ(test::xy(dense.getState(6)), std::make_pair(1.0, 0.5));
+}
+
+TEST(PathSampling, DensifyLeavesOutInteriorPointsThatAreNotValid)
+{
+    // A sliver at x = 0.5 that a coarse motion check would step over.
+    const auto si = test::planarWorld(5, 5, {{0.45, -1, 0.55, 1}});
+    const auto dense = densify(test::polyline(si, {{0, 0}, {1, 0}}), 0.25);
+    ASSERT_EQ(dense.getStateCount(), 4u);
+    for (unsigned int i = 0; i < dense.getStateCount(); ++i)
+        EXPECT_NE(test::xy(dense.getState(i)).first, 0.5);
+}
