@@ -14,14 +14,10 @@
 namespace ctopprm
 {
     /// What one solve built, kept for getPlannerData().
-    struct CTopPRM::Run
+    struct CTopPRM::Run : QueryRoadmap
     {
-        Run(const ompl::base::SpaceInformationPtr &si, const ompl::base::State *start, const ompl::base::State *goal)
-            : roadmap(si, start, goal)
-        {}
+        using QueryRoadmap::QueryRoadmap;
 
-        Roadmap roadmap;
-        std::optional<RoadmapPath> shortest;
         Clustering clustering;
         PathGraph clusterGraph;
     };
@@ -38,10 +34,7 @@ namespace ctopprm
     bool CTopPRM::buildRoadmap(const SolveContext &context)
     {
         run_ = std::make_unique<Run>(si_, context.start, context.goal);
-        run_->shortest = buildConnectedRoadmap(run_->roadmap, context.sampler, roadmapSettings(settings_), context.ptc);
-        context.statistics.set(Statistic::roadmapVertices, static_cast<double>(run_->roadmap.vertexCount()));
-        context.statistics.set(Statistic::roadmapEdges, static_cast<double>(run_->roadmap.edgeCount()));
-        return run_->shortest.has_value();
+        return run_->build(context.sampler, roadmapSettings(settings_), context.ptc, context.statistics);
     }
 
     void CTopPRM::prepareSearch(const SolveContext &context)

@@ -10,13 +10,10 @@
 
 namespace ctopprm
 {
-    struct BlockingSpheresPRM::Run
+    struct BlockingSpheresPRM::Run : QueryRoadmap
     {
-        Run(const ompl::base::SpaceInformationPtr &si, const ompl::base::State *start, const ompl::base::State *goal)
-            : roadmap(si, start, goal)
-        {}
-        Roadmap roadmap;
-        std::optional<RoadmapPath> shortest;
+        using QueryRoadmap::QueryRoadmap;
+
         std::vector<bool> blocked;
     };
 
@@ -34,10 +31,7 @@ namespace ctopprm
     bool BlockingSpheresPRM::buildRoadmap(const SolveContext &context)
     {
         run_ = std::make_unique<Run>(si_, context.start, context.goal);
-        run_->shortest = buildConnectedRoadmap(run_->roadmap, context.sampler, roadmapSettings(settings_), context.ptc);
-        context.statistics.set(Statistic::roadmapVertices, static_cast<double>(run_->roadmap.vertexCount()));
-        context.statistics.set(Statistic::roadmapEdges, static_cast<double>(run_->roadmap.edgeCount()));
-        return run_->shortest.has_value();
+        return run_->build(context.sampler, roadmapSettings(settings_), context.ptc, context.statistics);
     }
 
     std::vector<ompl::geometric::PathGeometric> BlockingSpheresPRM::findRawPaths(const SolveContext &context)

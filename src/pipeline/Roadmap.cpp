@@ -138,4 +138,13 @@ namespace ctopprm
         }
         return shortest;
     }
+
+    bool QueryRoadmap::build(SeededSampler &sampler, const RoadmapSettings &settings,
+                             const ompl::base::PlannerTerminationCondition &ptc, PlannerStatistics &statistics)
+    {
+        shortest = buildConnectedRoadmap(roadmap, sampler, settings, ptc);
+        statistics.set(Statistic::roadmapVertices, static_cast<double>(roadmap.vertexCount()));
+        statistics.set(Statistic::roadmapEdges, static_cast<double>(roadmap.edgeCount()));
+        return shortest.has_value();
+    }
 } // namespace ctopprm

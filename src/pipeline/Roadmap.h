@@ -4,6 +4,8 @@
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/geometric/PathGeometric.h>
 
+#include <ctopprm/PlannerStatistics.h>
+
 #include <boost/graph/adjacency_list.hpp>
 
 #include <optional>
@@ -122,4 +124,21 @@ namespace ctopprm
     std::optional<RoadmapPath> buildConnectedRoadmap(Roadmap &roadmap, SeededSampler &sampler,
                                                      const RoadmapSettings &settings,
                                                      const ompl::base::PlannerTerminationCondition &ptc);
+
+    /// The dense roadmap of CTopPRM and the blocking-spheres planner for one
+    /// query, with its shortest start-goal path once it has one.
+    struct QueryRoadmap
+    {
+        QueryRoadmap(const ompl::base::SpaceInformationPtr &si, const ompl::base::State *start,
+                     const ompl::base::State *goal)
+            : roadmap(si, start, goal)
+        {}
+
+        /// buildConnectedRoadmap(), its size reported into \p statistics; true once connected.
+        bool build(SeededSampler &sampler, const RoadmapSettings &settings,
+                   const ompl::base::PlannerTerminationCondition &ptc, PlannerStatistics &statistics);
+
+        Roadmap roadmap;
+        std::optional<RoadmapPath> shortest;
+    };
 } // namespace ctopprm
