@@ -82,6 +82,7 @@ add_library(ctopprm_scene
   src/scene/SweptSphereMotionValidator.cpp
   src/scene/ResolutionMotionValidator.cpp
   src/scene/GateLabeller.cpp
+  src/scene/LossFunnel.cpp
   src/scene/SceneSetup.cpp)
 add_library(ctopprm::scene ALIAS ctopprm_scene)
 target_include_directories(ctopprm_scene

@@ -7,6 +7,7 @@
 #include <ctopprm/MultiPathPlanner.h>
 #include <ctopprm/PlannerRegistry.h>
 #include <ctopprm/scene/GateLabeller.h>
+#include <ctopprm/scene/LossFunnel.h>
 #include <ctopprm/scene/SceneLoader.h>
 #include <ctopprm/scene/SceneSetup.h>
 
@@ -24,6 +25,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <numeric>
 #include <set>
 #include <sstream>
@@ -41,7 +43,9 @@ namespace
         std::vector<std::string> validators{"swept_sphere", "discrete"};
         std::string scenes{CTOPPRM_SCENES_DIR};
         std::vector<std::string> only;
-        double windowsKappaS{1.8};
+        /// kappa_s on the windows maps: a number, or "own" for each scene's own
+        /// (raised to 1.6 on 1-3-0, whose own 1.4 prunes two classes by design).
+        std::string windowsKappaS{"1.8"};
         unsigned int sweepRuns{20};
         std::vector<unsigned int> sweepSamples{100, 250, 500, 750, 1000, 1500, 2000};
         std::string out{"benchmark-results"};
@@ -70,6 +74,7 @@ namespace
         PlannerStatistics stats;
         bool multiPath{false};
         std::vector<std::pair<double, std::string>> paths; ///< length, gate label
+        std::vector<scene::Loss> losses;                   ///< per class of the scene, where it was lost
     };
 
     scene::MotionCheck motionCheck(const std::string &name)
@@ -86,8 +91,10 @@ namespace
         NamedSettings settings = query.settings;
         settings.emplace_back("seed", std::to_string(seed));
         // Counting classes needs a kappa_s that admits every class of the map.
-        if (e.family == "windows")
-            settings.emplace_back("kappa_s", formatNumber(options.windowsKappaS));
+        if (e.family == "windows" && options.windowsKappaS != "own")
+            settings.emplace_back("kappa_s", options.windowsKappaS);
+        else if (e.family == "windows" && e.map == "1-3-0")
+            settings.emplace_back("kappa_s", "1.6");
         if (samples > 0)
             settings.emplace_back("samples", std::to_string(samples));
         applySettings(*planner, settings, OtherSettings::skip);
@@ -102,14 +109,24 @@ namespace
         run.seed = seed;
         run.samples =
             params.hasParam("samples") ? static_cast<unsigned int>(std::stoul(params["samples"].getValue())) : 0;
+        auto *multi = dynamic_cast<MultiPathPlanner *>(planner.get());
+        scene::LossFunnel funnel(e.scene);
+        if (multi != nullptr && !e.scene.classes.empty())
+            multi->setPathsObserver(funnel.observer());
         const auto began = ompl::time::now();
         const auto status = ss->solve(options.timeLimit);
         run.ms = 1000.0 * ompl::time::seconds(ompl::time::now() - began);
         run.status = status.asString();
-        if (const auto *multi = dynamic_cast<const MultiPathPlanner *>(planner.get()))
+        if (multi != nullptr)
         {
             run.multiPath = true;
             run.stats = multi->statistics();
+            if (!e.scene.classes.empty())
+            {
+                ompl::base::PlannerData data(ss->getSpaceInformation());
+                planner->getPlannerData(data);
+                run.losses = funnel.losses(data);
+            }
         }
         const scene::RobotPosition position = e.scene.robotPosition();
         if (status == ompl::base::PlannerStatus::EXACT_SOLUTION)
@@ -130,6 +147,13 @@ namespace
         nlohmann::json j{{"planner", r.planner},     {"scene", r.scene}, {"query", r.query},
                          {"validator", r.validator}, {"seed", r.seed},   {"samples", r.samples},
                          {"status", r.status},       {"time_ms", r.ms},  {"paths", paths}};
+        if (!r.losses.empty())
+        {
+            nlohmann::json losses = nlohmann::json::array();
+            for (const auto loss : r.losses)
+                losses.push_back(scene::lossName(loss));
+            j["class_losses"] = losses;
+        }
         if (r.multiPath)
             j["stages_ms"] = {{"roadmap", r.stats[Statistic::roadmapMs]},
                               {"clustering", r.stats[Statistic::clusteringMs]},
@@ -198,8 +222,10 @@ namespace
     {
         out << "\n### Table II, windows (" << validator << " motion validator, kappa_s " << options.windowsKappaS
             << ", " << options.runs << " runs)\n\n"
-            << "| map | GT | planner | median ms | mean ms | pi_1 % | pi_2 % | pi_3 % | paper ms | paper pi_1/2/3 % |\n"
-            << "|---|---|---|---|---|---|---|---|---|---|\n";
+            << "| map | GT | planner | median ms | mean ms | pi_1 % | pi_2 % | pi_3 % | all % | paper ms | paper "
+               "pi_1/2/3 "
+               "% |\n"
+            << "|---|---|---|---|---|---|---|---|---|---|---|\n";
         for (const auto &e : list)
         {
             if (e.family != "windows")
@@ -213,20 +239,28 @@ namespace
             {
                 std::vector<double> ms;
                 std::vector<int> hits(e.scene.classes.size(), 0);
+                int all = 0;
                 for (const auto &r : runs)
                 {
                     if (r.scene != e.scene.name || r.validator != validator || r.planner != planner)
                         continue;
                     ms.push_back(r.ms);
+                    std::size_t found = 0;
                     for (std::size_t k = 0; k < e.scene.classes.size(); ++k)
-                        hits[k] += std::any_of(r.paths.begin(), r.paths.end(),
-                                               [&](const auto &p) { return p.second == e.scene.classes[k]; });
+                    {
+                        const bool hit = std::any_of(r.paths.begin(), r.paths.end(),
+                                                     [&](const auto &p) { return p.second == e.scene.classes[k]; });
+                        hits[k] += hit;
+                        found += hit;
+                    }
+                    all += found == e.scene.classes.size();
                 }
                 out << "| " << e.map << " | " << e.scene.classes.size() << " | " << planner << " | "
                     << fixed(median(ms), 1) << " | " << fixed(mean(ms), 1);
                 for (std::size_t k = 0; k < 3; ++k)
                     out << " | "
                         << (k < hits.size() ? fixed(100.0 * hits[k] / static_cast<double>(ms.size()), 0) : "-");
+                out << " | " << fixed(100.0 * all / static_cast<double>(ms.size()), 0);
                 const auto &paper = bench::paperTableII();
                 const auto row = paper.find(e.map);
                 const auto cell = row == paper.end() ? nullptr : &row->second;
@@ -241,6 +275,43 @@ namespace
                 else
                     out << " | - | - |\n";
             }
+        }
+    }
+
+    /// Where each class was lost: per map, planner and class, how many runs
+    /// lost it first at each stage (scene::LossFunnel).
+    void lossFunnel(std::ostream &out, const std::vector<Experiment> &list, const std::vector<Run> &runs,
+                    const std::string &validator)
+    {
+        const std::vector<scene::Loss> order{scene::Loss::none,       scene::Loss::roadmap, scene::Loss::search,
+                                             scene::Loss::shortening, scene::Loss::prune,   scene::Loss::uvdFilter};
+        out << "\n### Loss funnel, windows (" << validator
+            << " motion validator): runs per class by the first stage that lost it\n\n| map | planner | class";
+        for (const auto loss : order)
+            out << " | " << scene::lossName(loss);
+        out << " |\n|---|---|---|---|---|---|---|---|---|\n";
+        for (const auto &e : list)
+        {
+            if (e.family != "windows")
+                continue;
+            std::vector<std::string> planners;
+            for (const auto &r : runs)
+                if (r.scene == e.scene.name && r.validator == validator && !r.losses.empty() &&
+                    std::find(planners.begin(), planners.end(), r.planner) == planners.end())
+                    planners.push_back(r.planner);
+            for (const auto &planner : planners)
+                for (std::size_t k = 0; k < e.scene.classes.size(); ++k)
+                {
+                    std::map<scene::Loss, int> counts;
+                    for (const auto &r : runs)
+                        if (r.scene == e.scene.name && r.validator == validator && r.planner == planner &&
+                            k < r.losses.size())
+                            ++counts[r.losses[k]];
+                    out << "| " << e.map << " | " << planner << " | " << e.scene.classes[k];
+                    for (const auto loss : order)
+                        out << " | " << counts[loss];
+                    out << " |\n";
+                }
         }
     }
 
@@ -373,6 +444,7 @@ int main(int argc, char **argv)
         for (const auto &validator : options.validators)
         {
             tableII(tables, list, runs, validator, options);
+            lossFunnel(tables, list, runs, validator);
             tableIII(tables, list, runs, validator, options);
         }
         std::ofstream(fs::path(options.out) / "tables.md") << tables.str();

@@ -224,6 +224,8 @@ namespace ctopprm
             StageTimer timer(statistics_, Statistic::pathSearchMs);
             raw = findRawPaths(context);
         }
+        if (observer_)
+            observer_(PathStage::raw, 0, raw);
         auto fallback = roadmapPath();
         if (!fallback && !raw.empty())
             fallback = raw.front();
@@ -245,7 +247,7 @@ namespace ctopprm
         FilterSettings filter;
         filter.kappaS = sharedSettings().kappaS;
         filter.uvdResolution = uvdResolution;
-        auto paths = filterPaths(std::move(raw), filter, ptc, statistics_);
+        auto paths = filterPaths(std::move(raw), filter, ptc, statistics_, observer_);
         if (paths.empty() && fallback)
         {
             OMPL_INFORM("%s: no distinct path finished; returning a roadmap path", getName().c_str());

@@ -31,6 +31,7 @@ add_executable(ctopprm_scene_tests
   scene/CollisionWorldTest.cpp
   scene/MotionValidatorsTest.cpp
   scene/GateLabellerTest.cpp
+  scene/LossFunnelTest.cpp
   scene/PaperScenesTest.cpp
   scene/ScenePlanningTest.cpp
   scene/ComparisonPlannersTest.cpp

@@ -5,6 +5,7 @@
 /// seeded sampling, the filtering pipeline, the solutions, the settings as
 /// OMPL parameters and the statistics.
 
+#include <ctopprm/PathStage.h>
 #include <ctopprm/PlannerSettings.h>
 #include <ctopprm/PlannerStatistics.h>
 
@@ -54,6 +55,11 @@ namespace ctopprm
 
         /// The statistics of the last (or the running) solve.
         const PlannerStatistics &statistics() const { return statistics_; }
+
+        /// Shows \p observer the candidate paths after each stage of every
+        /// later solve (the raw paths, then each filtering step), to follow
+        /// where a class is lost; an empty function stops it.
+        void setPathsObserver(PathsObserver observer) { observer_ = std::move(observer); }
 
         /// Sets the setting called \p name from its text, parsed strictly;
         /// throws std::invalid_argument naming the setting and the problem.
@@ -114,6 +120,7 @@ namespace ctopprm
         ompl::base::State *start_{nullptr};
         ompl::base::State *goal_{nullptr};
         PlannerStatistics statistics_;
+        PathsObserver observer_;
     };
 
     /**

@@ -61,11 +61,16 @@ namespace ctopprm
     std::vector<ompl::geometric::PathGeometric> filterPaths(std::vector<ompl::geometric::PathGeometric> paths,
                                                             const FilterSettings &settings,
                                                             const ompl::base::PlannerTerminationCondition &ptc,
-                                                            PlannerStatistics &statistics)
+                                                            PlannerStatistics &statistics,
+                                                            const PathsObserver &observer)
     {
+        auto observe = [&observer](PathStage stage, unsigned int round, const auto &list) {
+            if (observer)
+                observer(stage, round, list);
+        };
         std::vector<ompl::geometric::PathGeometric> distinct;
         const std::vector<ompl::geometric::PathGeometric> *input = &paths;
-        for (int round = 0; round < 2; ++round)
+        for (unsigned int round = 1; round <= 2; ++round)
         {
             std::vector<ompl::geometric::PathGeometric> shortened;
             for (const auto &p : *input)
@@ -74,12 +79,15 @@ namespace ctopprm
                     return distinct;
                 shortened.push_back(shortenPath(p, settings.uvdResolution, ptc));
             }
+            observe(PathStage::shortened, round, shortened);
             pruneLong(shortened, settings.kappaS);
+            observe(PathStage::pruned, round, shortened);
             auto kept = keepDistinct(std::move(shortened), settings.uvdResolution, ptc, statistics);
             // An interrupted second round may have lost classes the first one kept.
-            if (ptc && round > 0)
+            if (ptc && round > 1)
                 return distinct;
             distinct = std::move(kept);
+            observe(PathStage::distinct, round, distinct);
             input = &distinct;
             if (ptc)
                 return distinct;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <ctopprm/PathStage.h>
 #include <ctopprm/PlannerStatistics.h>
 
 #include <ompl/base/PlannerTerminationCondition.h>
@@ -20,14 +21,16 @@ namespace ctopprm
     /// (Algorithm 1, filterPaths): two rounds of shorten -> prune by kappa_s
     /// -> keep the shortest path of each UVD class; the result is sorted
     /// shortest first, pairwise not UVD-deformable, and none is longer than
-    /// kappaS x the first. Its UVD checks are counted in \p statistics.
+    /// kappaS x the first. Its UVD checks are counted in \p statistics; \p observer,
+    /// when set, sees the paths after each step of each round.
     ///
     /// When \p ptc fires it returns the paths that had passed the filter so
     /// far (distinct, sorted), possibly none.
     std::vector<ompl::geometric::PathGeometric> filterPaths(std::vector<ompl::geometric::PathGeometric> paths,
                                                             const FilterSettings &settings,
                                                             const ompl::base::PlannerTerminationCondition &ptc,
-                                                            PlannerStatistics &statistics);
+                                                            PlannerStatistics &statistics,
+                                                            const PathsObserver &observer = {});
 
     /// One class per path: keeps, shortest first, each path that is not
     /// UVD-deformable into one already kept. When \p ptc fires, the paths
