@@ -50,6 +50,8 @@ namespace
         std::vector<unsigned int> sweepSamples{100, 250, 500, 750, 1000, 1500, 2000};
         std::string out{"benchmark-results"};
         double timeLimit{10.0};
+        /// Settings given to every planner that has them, after the scenes' own.
+        NamedSettings overrides;
         bool plots{true};
     };
 
@@ -97,6 +99,7 @@ namespace
             settings.emplace_back("kappa_s", "1.6");
         if (samples > 0)
             settings.emplace_back("samples", std::to_string(samples));
+        settings.insert(settings.end(), options.overrides.begin(), options.overrides.end());
         applySettings(*planner, settings, OtherSettings::skip);
         auto &params = planner->params();
         ss->setPlanner(planner);
@@ -411,10 +414,22 @@ int main(int argc, char **argv)
     app.add_option("--sweep-samples", options.sweepSamples, "sample counts of the sweep")->delimiter(',');
     app.add_option("--out", options.out, "output folder")->capture_default_str();
     app.add_option("--time-limit", options.timeLimit, "seconds per run")->capture_default_str();
+    std::vector<std::string> overrides;
+    app.add_option("--set", overrides, "NAME=VALUE: a setting for every planner that has it (repeatable)");
     bool noPlots = false;
     app.add_flag("--no-plots", noPlots, "skip the PNG figures");
     CLI11_PARSE(app, argc, argv);
     options.plots = !noPlots;
+    for (const auto &item : overrides)
+    {
+        const auto eq = item.find('=');
+        if (eq == std::string::npos || eq == 0)
+        {
+            std::cerr << "ctopprm_paper_tables: --set: expected NAME=VALUE, got '" << item << "'\n";
+            return 2;
+        }
+        options.overrides.emplace_back(item.substr(0, eq), item.substr(eq + 1));
+    }
 
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     ompl::RNG::setSeed(1);

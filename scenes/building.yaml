@@ -8,6 +8,8 @@ robot_radius: 0.2
 resolution: 0.2
 settings: {samples: 1000, neighbours: 13, ellipse_ratio: 3.0, min_clusters: 5, max_clusters: 20, kappa_s: 1.5}
 obstacles:
+  - {type: box, min: [-15, -20, -0.05], max: [15, 20, 0]}      # the ground plane at z = 0
+  - {type: box, min: [-15, 19.95, 0], max: [15, 20, 6.2]}      # the back plane at y = 20
   - type: wall
     axis: z
     thickness: [2.80, 3.20]

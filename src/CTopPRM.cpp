@@ -49,6 +49,8 @@ namespace ctopprm
 
     std::vector<ompl::geometric::PathGeometric> CTopPRM::findRawPaths(const SolveContext &context)
     {
+        // The cluster graph has portals: a branch is measured through the
+        // bridges between its clusters, not through their centroids.
         std::vector<ompl::geometric::PathGeometric> raw;
         for (const auto &graphPath : findSimplePaths(run_->clusterGraph, settings_.kappaP * run_->shortest->length,
                                                      settings_.maxRawPaths, context.ptc))

@@ -60,19 +60,44 @@ namespace ctopprm
         return refinement;
     }
 
+    std::optional<Vertex> chooseCycleCentroid(const std::vector<ClusterCycle> &cycles, const Clustering &clustering,
+                                              const std::function<bool(const ClusterCycle &)> &deformable)
+    {
+        std::vector<const ClusterCycle *> order;
+        for (const auto &c : cycles)
+            order.push_back(&c);
+        std::stable_sort(order.begin(), order.end(),
+                         [](const ClusterCycle *x, const ClusterCycle *y) { return x->length > y->length; });
+        for (const ClusterCycle *c : order)
+        {
+            const Vertex far = clustering.distance[c->u] > clustering.distance[c->v] ? c->u : c->v;
+            if (!clustering.isCentroid(far) && !deformable(*c))
+                return far;
+        }
+        return std::nullopt;
+    }
+
     Clustering refineClusters(const Roadmap &roadmap, ConnectionPaths &paths, const RefinementSettings &settings,
                               const ompl::base::PlannerTerminationCondition &ptc)
     {
         const auto &graph = roadmap.graph();
         Clustering clustering = clusterRoadmap(graph, {roadmap.start(), roadmap.goal()});
+        // An unfinished answer splits nothing; the loop then ends on ptc.
+        const auto connectionDeformable = [&](const Connection &c) {
+            return paths.deformable(clustering, c, ptc).value_or(true);
+        };
+        const auto cycleDeformable = [&](const ClusterCycle &c) {
+            return paths.deformable(clustering, c, ptc).value_or(true);
+        };
+        const auto always = [](const Connection &) { return true; };
         while (clustering.clusterCount() < settings.maxClusters && !ptc)
         {
             const auto connections = findConnections(graph, clustering);
-            const auto centroid = chooseCentroid(
-                connections, clustering, clustering.clusterCount() < settings.minClusters, [&](const Connection &c) {
-                    // An unfinished answer splits nothing; the loop then ends on ptc.
-                    return paths.deformable(clustering, c, ptc).value_or(true);
-                });
+            auto centroid = chooseCentroid(connections, clustering, false, connectionDeformable);
+            if (!centroid && !ptc)
+                centroid = chooseCycleCentroid(longestCycles(graph, clustering), clustering, cycleDeformable);
+            if (!centroid && !ptc && clustering.clusterCount() < settings.minClusters)
+                centroid = chooseCentroid(connections, clustering, true, always);
             if (!centroid || ptc)
                 break;
             addCentroid(graph, clustering, *centroid);

@@ -23,6 +23,13 @@ namespace ctopprm
     std::optional<Vertex> chooseCentroid(const std::vector<Connection> &connections, const Clustering &clustering,
                                          bool splitAnyway, const std::function<bool(const Connection &)> &deformable);
 
+    /// A split for a cluster that wraps round an obstacle: cycles are taken
+    /// longest first; the first whose two tree paths are not \p deformable
+    /// gives the new centroid, the end of its edge farther from the centroid.
+    /// Returns nothing when no cycle is to be split.
+    std::optional<Vertex> chooseCycleCentroid(const std::vector<ClusterCycle> &cycles, const Clustering &clustering,
+                                              const std::function<bool(const ClusterCycle &)> &deformable);
+
     /// What the clustering stage needs of the planner's settings, filled by name.
     struct RefinementSettings
     {
@@ -33,8 +40,13 @@ namespace ctopprm
     /// The clustering stage's settings from the fields of the same names of \p settings.
     RefinementSettings refinementSettings(const CTopPRMSettings &settings);
 
-    /// Algorithm 1, lines 2-6: clusters from the roadmap's start and goal, then one centroid at a time, each followed
-    /// by an incremental re-clustering, until chooseCentroid() adds none, the maximum is reached or \p ptc fires.
+    /// Algorithm 1, lines 2-6: clusters from the roadmap's start and goal, then
+    /// one centroid at a time, each followed by an incremental re-clustering:
+    /// chooseCentroid() first, then, where every connection is deformable,
+    /// chooseCycleCentroid() (a departure from the paper: a cluster that
+    /// wraps round an obstacle hides a class from the cluster graph), then
+    /// below the minimum the longest connection. It stops when none is
+    /// added, at the maximum or when \p ptc fires.
     Clustering refineClusters(const Roadmap &roadmap, ConnectionPaths &paths, const RefinementSettings &settings,
                               const ompl::base::PlannerTerminationCondition &ptc);
 } // namespace ctopprm

@@ -11,8 +11,8 @@ namespace ctopprm
 
     /// findClusterEdges of Algorithm 1, line 7: the sparse cluster graph, one
     /// vertex per cluster (vertex i is cluster i), touching clusters joined by
-    /// their shortened P_min path. Its start and goal are the clusters of the
-    /// roadmap's start and goal.
+    /// their shortened P_min path, with the middle of its bridge as the edge's
+    /// portal. Its start and goal are the clusters of the roadmap's start and goal.
     PathGraph buildClusterGraph(const Roadmap &roadmap, const Clustering &clustering,
                                 const std::vector<Connection> &connections, ConnectionPaths &paths,
                                 const ompl::base::PlannerTerminationCondition &ptc);

@@ -4,6 +4,7 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <optional>
 #include <queue>
 
 namespace ctopprm
@@ -100,14 +101,66 @@ namespace ctopprm
         return connections;
     }
 
-    std::vector<Vertex> bridgePath(const Clustering &c, const ClusterBridge &bridge)
+    namespace
     {
-        auto towardsCentroid = [&c](Vertex from) {
+        /// \p from, its parent, ... up to its centroid.
+        std::vector<Vertex> towardsCentroid(const Clustering &c, Vertex from)
+        {
             std::vector<Vertex> chain{from};
             while (c.parent[chain.back()] != chain.back())
                 chain.push_back(c.parent[chain.back()]);
             return chain;
-        };
+        }
+
+        /// The last vertex the tree paths from the centroid to \p u and to \p v share.
+        Vertex commonAncestor(const Clustering &c, Vertex u, Vertex v)
+        {
+            // A parent is strictly nearer the centroid, so the farther one climbs.
+            while (u != v)
+                if (c.distance[u] >= c.distance[v] && c.parent[u] != u)
+                    u = c.parent[u];
+                else
+                    v = c.parent[v];
+            return u;
+        }
+    } // namespace
+
+    std::vector<ClusterCycle> longestCycles(const RoadmapGraph &graph, const Clustering &c)
+    {
+        std::vector<std::optional<ClusterCycle>> best(c.clusterCount());
+        for (const auto e : boost::make_iterator_range(boost::edges(graph)))
+        {
+            const Vertex u = boost::source(e, graph);
+            const Vertex v = boost::target(e, graph);
+            const int k = c.cluster[u];
+            if (k == Clustering::unreached || k != c.cluster[v] || c.parent[u] == v || c.parent[v] == u)
+                continue;
+            const double length =
+                c.distance[u] + graph[e].length + c.distance[v] - 2.0 * c.distance[commonAncestor(c, u, v)];
+            auto &slot = best[static_cast<std::size_t>(k)];
+            if (!slot || length > slot->length)
+                slot = ClusterCycle{k, u, v, length};
+        }
+        std::vector<ClusterCycle> cycles;
+        for (const auto &slot : best)
+            if (slot)
+                cycles.push_back(*slot);
+        return cycles;
+    }
+
+    std::pair<std::vector<Vertex>, std::vector<Vertex>> cyclePaths(const Clustering &c, const ClusterCycle &cycle)
+    {
+        auto throughU = towardsCentroid(c, cycle.u);
+        std::reverse(throughU.begin(), throughU.end());
+        throughU.push_back(cycle.v);
+        auto toV = towardsCentroid(c, cycle.v);
+        std::reverse(toV.begin(), toV.end());
+        return {std::move(throughU), std::move(toV)};
+    }
+
+    std::vector<Vertex> bridgePath(const Clustering &c, const ClusterBridge &bridge)
+    {
+        auto towardsCentroid = [&c](Vertex from) { return ctopprm::towardsCentroid(c, from); };
         std::vector<Vertex> path = towardsCentroid(bridge.u);
         std::reverse(path.begin(), path.end());
         const auto rest = towardsCentroid(bridge.v);

@@ -54,4 +54,22 @@ namespace ctopprm
 
     /// The roadmap vertices of a bridge's path: centroid a ... u, v ... centroid b.
     std::vector<Vertex> bridgePath(const Clustering &clustering, const ClusterBridge &bridge);
+
+    /// A roadmap edge (u, v) inside one cluster that its shortest-path tree
+    /// does not use: with the tree paths from the centroid to u and to v it
+    /// closes a cycle, which may go round an obstacle.
+    struct ClusterCycle
+    {
+        int cluster;
+        Vertex u;
+        Vertex v;
+        double length; ///< of the cycle: distance(u) + |uv| + distance(v) - 2 distance(their last common tree vertex)
+    };
+
+    /// For each cluster that has one, its longest cycle, in cluster order.
+    std::vector<ClusterCycle> longestCycles(const RoadmapGraph &graph, const Clustering &clustering);
+
+    /// The two tree paths of \p cycle: centroid ... u, v and centroid ... v.
+    std::pair<std::vector<Vertex>, std::vector<Vertex>> cyclePaths(const Clustering &clustering,
+                                                                   const ClusterCycle &cycle);
 } // namespace ctopprm

@@ -35,16 +35,28 @@ namespace ctopprm
     std::optional<bool> ConnectionPaths::deformable(const Clustering &clustering, const Connection &connection,
                                                     const ompl::base::PlannerTerminationCondition &ptc)
     {
-        auto key =
-            std::make_pair(bridgePath(clustering, connection.shortest), bridgePath(clustering, connection.longest));
+        return deformable(
+            std::make_pair(bridgePath(clustering, connection.shortest), bridgePath(clustering, connection.longest)),
+            ptc);
+    }
+
+    std::optional<bool> ConnectionPaths::deformable(const Clustering &clustering, const ClusterCycle &cycle,
+                                                    const ompl::base::PlannerTerminationCondition &ptc)
+    {
+        return deformable(cyclePaths(clustering, cycle), ptc);
+    }
+
+    std::optional<bool> ConnectionPaths::deformable(std::pair<std::vector<Vertex>, std::vector<Vertex>> key,
+                                                    const ompl::base::PlannerTerminationCondition &ptc)
+    {
         if (key.first == key.second)
             return true;
         const auto found = deformable_.find(key);
         if (found != deformable_.end())
             return found->second;
-        const auto shortest = shortened(key.first, ptc);
-        const auto longest = shortened(key.second, ptc);
-        const auto answer = uvdDeformable(*shortest, *longest, uvdResolution_, ptc);
+        const auto first = shortened(key.first, ptc);
+        const auto second = shortened(key.second, ptc);
+        const auto answer = uvdDeformable(*first, *second, uvdResolution_, ptc);
         statistics_.add(Statistic::uvdChecks, 1);
         // A shortening cut short by ptc gives paths that are not the connection's: forget both.
         if (answer && !ptc)

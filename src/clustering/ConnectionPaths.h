@@ -35,7 +35,17 @@ namespace ctopprm
         std::optional<bool> deformable(const Clustering &clustering, const Connection &connection,
                                        const ompl::base::PlannerTerminationCondition &ptc);
 
+        /// Whether the two tree paths of \p cycle (centroid ... u, v and
+        /// centroid ... v) are UVD-deformable into each other: when not, the
+        /// cluster wraps round an obstacle. Nothing when \p ptc fired first.
+        std::optional<bool> deformable(const Clustering &clustering, const ClusterCycle &cycle,
+                                       const ompl::base::PlannerTerminationCondition &ptc);
+
     private:
+        /// Whether the paths through the two vertex lists, shortened, are deformable; answers remembered.
+        std::optional<bool> deformable(std::pair<std::vector<Vertex>, std::vector<Vertex>> key,
+                                       const ompl::base::PlannerTerminationCondition &ptc);
+
         /// The path through \p vertices, shortened, from the cache when it is there.
         std::shared_ptr<const ompl::geometric::PathGeometric>
         shortened(const std::vector<Vertex> &vertices, const ompl::base::PlannerTerminationCondition &ptc);

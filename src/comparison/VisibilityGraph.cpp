@@ -101,7 +101,7 @@ namespace ctopprm
                 std::swap(u, v);
             auto path = std::make_shared<const ompl::geometric::PathGeometric>(si_, graph_[u].state, graph_[v].state);
             const double length = path->length();
-            boost::add_edge(u, v, PathGraphEdge{std::move(path), length}, g);
+            boost::add_edge(u, v, PathGraphEdge{std::move(path), length, nullptr}, g);
         }
         return result;
     }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 namespace ctopprm
 {
@@ -26,33 +27,132 @@ namespace ctopprm
         return order;
     }
 
+    namespace
+    {
+        /// The chords between the samples of two paths, each tested once.
+        class Chords
+        {
+        public:
+            Chords(const StateList &a, const StateList &b, double uvdResolution,
+                   const ompl::base::PlannerTerminationCondition &ptc)
+                : a_(a), b_(b), uvdResolution_(uvdResolution), ptc_(ptc)
+            {}
+
+            /// Whether chord a[i]-b[j] is free; nothing once ptc has fired.
+            std::optional<bool> free(std::size_t i, std::size_t j)
+            {
+                const auto key = std::make_pair(i, j);
+                const auto known = tested_.find(key);
+                if (known != tested_.end())
+                    return known->second;
+                if (++count_ % 32 == 0 && ptc_)
+                    return std::nullopt;
+                const bool answer = visible(a_[i], b_[j]);
+                tested_.emplace(key, answer);
+                return answer;
+            }
+
+        private:
+            /// A free motion, or one whose points every uvdResolution are valid.
+            bool visible(const ompl::base::State *p, const ompl::base::State *q) const
+            {
+                const auto &si = *a_.spaceInformation();
+                if (si.checkMotion(p, q))
+                    return true;
+                const auto pieces = static_cast<std::size_t>(std::ceil(si.distance(p, q) / uvdResolution_));
+                if (pieces <= 1)
+                    return false;
+                ompl::base::State *between = si.allocState();
+                bool valid = true;
+                for (const std::size_t k : coarseToFineOrder(pieces + 1))
+                {
+                    si.getStateSpace()->interpolate(p, q, static_cast<double>(k) / static_cast<double>(pieces),
+                                                    between);
+                    if (!si.isValid(between))
+                    {
+                        valid = false;
+                        break;
+                    }
+                }
+                si.freeState(between);
+                return valid;
+            }
+
+            const StateList &a_;
+            const StateList &b_;
+            double uvdResolution_;
+            const ompl::base::PlannerTerminationCondition &ptc_;
+            std::map<std::pair<std::size_t, std::size_t>, bool> tested_;
+            std::size_t count_{0};
+        };
+    } // namespace
+
     std::optional<bool> uvdDeformable(const ompl::geometric::PathGeometric &a, const ompl::geometric::PathGeometric &b,
                                       double uvdResolution, const ompl::base::PlannerTerminationCondition &ptc)
     {
         const auto &si = a.getSpaceInformation();
         const double longest = std::max(a.length(), b.length());
-        const auto n = static_cast<std::size_t>(std::ceil(longest / uvdResolution)) + 1;
+        const auto n = std::max<std::size_t>(static_cast<std::size_t>(std::ceil(longest / uvdResolution)) + 1, 2);
         StateList pa(si);
         StateList pb(si);
-        sampleByArcLength(a, std::max<std::size_t>(n, 2), pa);
-        sampleByArcLength(b, std::max<std::size_t>(n, 2), pb);
-        const std::size_t count = pa.size();
-        const auto shift = static_cast<std::size_t>(std::ceil(std::abs(a.length() - b.length()) / uvdResolution)) + 1;
-        auto matched = [&](std::size_t k) {
-            if (si->checkMotion(pa[k], pb[k]))
-                return true;
-            for (std::size_t j = 1; j <= shift; ++j)
-                if ((k + j < count && si->checkMotion(pa[k], pb[k + j])) ||
-                    (k >= j && si->checkMotion(pa[k], pb[k - j])))
-                    return true;
-            return false;
-        };
-        std::size_t tested = 0;
-        for (const std::size_t k : coarseToFineOrder(count))
+        sampleByArcLength(a, n, pa);
+        sampleByArcLength(b, n, pb);
+        Chords chords(pa, pb, uvdResolution, ptc);
+
+        bool allFree = true;
+        for (const std::size_t k : coarseToFineOrder(n))
         {
-            if (++tested % 32 == 0 && ptc)
+            const auto free = chords.free(k, k);
+            if (!free)
                 return std::nullopt;
-            if (!matched(k))
+            if (!*free)
+            {
+                allFree = false;
+                break;
+            }
+        }
+        if (allFree)
+            return true;
+
+        // A monotone walk from (0, 0) to (n-1, n-1): the diagonal step first,
+        // then the step that brings the two back towards equal fractions.
+        const auto band = static_cast<std::size_t>(std::ceil(std::abs(a.length() - b.length()) / uvdResolution)) + 1;
+        std::size_t i = 0;
+        std::size_t j = 0;
+        while (i + 1 < n || j + 1 < n)
+        {
+            std::vector<std::pair<std::size_t, std::size_t>> steps;
+            if (i + 1 < n && j + 1 < n)
+                steps.emplace_back(i + 1, j + 1);
+            const std::pair<std::size_t, std::size_t> advanceA{i + 1, j};
+            const std::pair<std::size_t, std::size_t> advanceB{i, j + 1};
+            if (i <= j)
+            {
+                steps.push_back(advanceA);
+                steps.push_back(advanceB);
+            }
+            else
+            {
+                steps.push_back(advanceB);
+                steps.push_back(advanceA);
+            }
+            bool moved = false;
+            for (const auto &[ni, nj] : steps)
+            {
+                if (ni >= n || nj >= n || (ni > nj ? ni - nj : nj - ni) > band)
+                    continue;
+                const auto free = chords.free(ni, nj);
+                if (!free)
+                    return std::nullopt;
+                if (*free)
+                {
+                    i = ni;
+                    j = nj;
+                    moved = true;
+                    break;
+                }
+            }
+            if (!moved)
                 return false;
         }
         return true;

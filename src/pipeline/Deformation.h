@@ -9,20 +9,27 @@
 namespace ctopprm
 {
     /// Uniform visibility deformation (Zhou et al., RAPTOR, T-RO 2021; used
-    /// by CTopPRM): two paths with common ends are in one class when, for
-    /// every arc-length fraction s, the straight motion from a(s) to b(s) is
-    /// free. Both paths are sampled at n = ceil(max(|a|, |b|) / uvdResolution) + 1
-    /// fractions; the motions are tested coarse to fine through
-    /// si->checkMotion (so a user's motion validator decides) and the test
-    /// stops at the first blocked one.
+    /// by CTopPRM): two paths with common ends are in one class when one can
+    /// be swept onto the other by straight chords a(s)-b(s) that are all free.
+    /// Both paths are sampled at n = ceil(max(|a|, |b|) / uvdResolution) + 1
+    /// arc-length fractions, and chords are tested through si->checkMotion
+    /// (so a user's motion validator decides).
     ///
-    /// A blocked a(s)-b(s) is forgiven when a(s) sees a point of b at most
-    /// ceil(||a| - |b|| / uvdResolution) + 1 samples away: that covers the gap
-    /// between normalised and absolute arc length and the sampling. Without
-    /// it, two taut paths round the same corner (the output of shortening)
-    /// differ by a chord that cuts the corner by a millimetre, which an exact
-    /// motion validator rejects, and one class is reported twice. The paper's
-    /// point-wise checks at Delta d let such chords pass in the same way.
+    /// First the chords of equal fractions are tested coarse to fine: when all
+    /// are free the paths are deformable (the paper's test). When one is
+    /// blocked, the sweep may let one path run ahead of the other: a monotone
+    /// matching of the samples, each step advancing one path or both by one
+    /// sample and never more than ceil(||a| - |b|| / uvdResolution) + 1
+    /// samples apart, every matched chord free. That covers the gap between
+    /// normalised and absolute arc length: two taut paths round the same
+    /// corner, one a little longer, are one class although at equal fractions
+    /// one is past the corner and the other is not. Because the matching is
+    /// monotone, two paths through different windows stay distinct whatever
+    /// their lengths (no point may be matched far ahead and the next far
+    /// behind). A chord also counts as free when its points every
+    /// uvdResolution are valid states, as in the paper's point-wise checks:
+    /// taut paths round one corner differ by chords that cut the corner by a
+    /// millimetre, which an exact motion validator rejects.
     ///
     /// True when deformable, false when not; nothing when \p ptc fired
     /// before the answer was known.

@@ -10,6 +10,7 @@ namespace ctopprm
             Search(const PathGraph &graph, double maxLength, std::size_t maxPaths,
                    const ompl::base::PlannerTerminationCondition &ptc)
                 : graph_(graph.graph)
+                , paths_(graph)
                 , goal_(graph.goal)
                 , maxLength_(maxLength)
                 , maxPaths_(maxPaths)
@@ -21,22 +22,39 @@ namespace ctopprm
             {
                 current_.vertices.push_back(start);
                 onPath_[start] = true;
-                expand(start);
+                expand(start, paths_.startState);
                 return std::move(found_);
             }
 
         private:
             bool done() const { return found_.size() >= maxPaths_ || ptc_; }
 
-            void expand(std::size_t at)
+            /// The length of the path so far continued along \p e to \p next,
+            /// the last point measured from being \p from (with portals).
+            double extended(const PathGraph::Graph::edge_descriptor &e, std::size_t next,
+                            const ompl::base::State *from) const
+            {
+                const auto &edge = graph_[e];
+                if (!edge.portal || paths_.si == nullptr || from == nullptr)
+                    return current_.length + edge.length;
+                const auto *portal = edge.portal->get();
+                double length = current_.length + paths_.si->distance(from, portal);
+                if (next == goal_)
+                    length += paths_.si->distance(portal, paths_.goalState);
+                return length;
+            }
+
+            void expand(std::size_t at, const ompl::base::State *from)
             {
                 for (const auto e : boost::make_iterator_range(boost::out_edges(at, graph_)))
                 {
                     if (done())
                         return;
                     const std::size_t next = boost::target(e, graph_);
-                    const double length = current_.length + graph_[e].length;
-                    if (onPath_[next] || length > maxLength_)
+                    if (onPath_[next])
+                        continue;
+                    const double length = extended(e, next, from);
+                    if (length > maxLength_)
                         continue;
                     current_.vertices.push_back(next);
                     const double before = current_.length;
@@ -46,7 +64,7 @@ namespace ctopprm
                     else
                     {
                         onPath_[next] = true;
-                        expand(next);
+                        expand(next, graph_[e].portal ? graph_[e].portal->get() : nullptr);
                         onPath_[next] = false;
                     }
                     current_.length = before;
@@ -55,6 +73,7 @@ namespace ctopprm
             }
 
             const PathGraph::Graph &graph_;
+            const PathGraph &paths_;
             std::size_t goal_;
             double maxLength_;
             std::size_t maxPaths_;

@@ -6,6 +6,8 @@
 
 #include <boost/graph/adjacency_list.hpp>
 
+#include <ompl/base/ScopedState.h>
+
 #include <memory>
 #include <vector>
 
@@ -17,6 +19,9 @@ namespace ctopprm
         /// From the lower vertex index to the higher.
         std::shared_ptr<const ompl::geometric::PathGeometric> path;
         double length{0.0};
+        /// Where the regions of the two vertices meet (CTopPRM: the middle of
+        /// the bridge between two clusters); none for a plain edge.
+        std::shared_ptr<const ompl::base::ScopedState<>> portal;
     };
 
     /// A graph whose edges are paths of the state space, searched for
@@ -30,6 +35,11 @@ namespace ctopprm
         Graph graph;
         std::size_t start{0};
         std::size_t goal{0};
+        /// With portals on every edge: the query's states, so that the search
+        /// measures a path as the polyline start - portals - goal.
+        const ompl::base::State *startState{nullptr};
+        const ompl::base::State *goalState{nullptr};
+        ompl::base::SpaceInformationPtr si;
     };
 
     /// A simple path of a path graph, as vertex indices, and its length.
@@ -43,8 +53,11 @@ namespace ctopprm
     /// paths from \p graph's start to its goal no longer than \p maxLength. A
     /// path's visited set is its own, so a vertex is reused on other branches;
     /// reaching the goal ends a branch; every hop's length is counted, the
-    /// last one included. start != goal. Stops after \p maxPaths paths or when
-    /// \p ptc fires.
+    /// last one included. A graph with portals measures a path by the
+    /// polyline from its start state through the portals of its edges to its
+    /// goal state: nearer the length of the path once shortened than the sum
+    /// of the edge paths, which detour through every vertex (every centroid).
+    /// start != goal. Stops after \p maxPaths paths or when \p ptc fires.
     std::vector<GraphPath> findSimplePaths(const PathGraph &graph, double maxLength, std::size_t maxPaths,
                                            const ompl::base::PlannerTerminationCondition &ptc);
 

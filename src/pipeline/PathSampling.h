@@ -19,6 +19,7 @@ namespace ctopprm
         ompl::base::State *add();
         const ompl::base::State *operator[](std::size_t i) const { return states_[i]; }
         std::size_t size() const { return states_.size(); }
+        const ompl::base::SpaceInformationPtr &spaceInformation() const { return si_; }
 
     private:
         ompl::base::SpaceInformationPtr si_;

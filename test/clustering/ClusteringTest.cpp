@@ -135,3 +135,46 @@ TEST(Clustering, LeavesUnreachableVerticesOutOfEveryCluster)
     EXPECT_EQ(c.cluster, (std::vector<int>{0, 0, Clustering::unreached, Clustering::unreached}));
     EXPECT_TRUE(findConnections(g, c).empty());
 }
+
+//  One cluster round a ring: centroid 0, tree 0-1-2-3 and 0-5-4, and the
+//  edge 3-4 that the tree does not use closes the ring; 1-6 is a spur.
+//
+//        1 --1-- 2
+//    1  /         \ 1
+//      0    [ ]    3        edge lengths in brackets where not 1
+//    1  \         / [2]
+//        5 --1-- 4
+TEST(Clustering, FindsTheLongestCycleOfEachCluster)
+{
+    RoadmapGraph g(7);
+    auto edge = [&](Vertex u, Vertex v, double w) { boost::add_edge(u, v, RoadmapEdge{w}, g); };
+    edge(0, 1, 1);
+    edge(1, 2, 1);
+    edge(2, 3, 1);
+    edge(0, 5, 1);
+    edge(5, 4, 1);
+    edge(4, 3, 2);
+    edge(1, 6, 1);
+    const auto c = clusterRoadmap(g, {0});
+    // Distances: 3 is 3 away both ways; the tree reaches it via 2 (found first).
+    const auto cycles = longestCycles(g, c);
+    ASSERT_EQ(cycles.size(), 1u);
+    EXPECT_EQ(cycles[0].cluster, 0);
+    // The ring: 1 + 1 + 1 + 2 + 1 + 1 = 7, whichever way the tree runs.
+    EXPECT_DOUBLE_EQ(cycles[0].length, 7.0);
+    const auto [first, second] = cyclePaths(c, cycles[0]);
+    EXPECT_EQ(first.front(), 0u);
+    EXPECT_EQ(second.front(), 0u);
+    EXPECT_EQ(first.back(), second.back());
+    EXPECT_NE(first, second);
+}
+
+TEST(Clustering, ATreeHasNoCycle)
+{
+    RoadmapGraph g(4);
+    boost::add_edge(0, 1, RoadmapEdge{1.0}, g);
+    boost::add_edge(1, 2, RoadmapEdge{1.0}, g);
+    boost::add_edge(2, 3, RoadmapEdge{1.0}, g);
+    // An edge between two clusters closes no cycle inside either.
+    EXPECT_TRUE(longestCycles(g, clusterRoadmap(g, {0, 3})).empty());
+}

@@ -83,3 +83,33 @@ TEST(Deformation, TautPathsRoundTheSameCornerAreDeformable)
     EXPECT_EQ(uvdDeformable(a, b, 0.05, never), true);
     EXPECT_EQ(uvdDeformable(b, a, 0.05, never), true);
 }
+
+//  A wall with two windows: the way through the far window is twice as long
+//  as the straight one. Matching each point with one far along the other path
+//  would see round the wall on both sides; the classes differ all the same.
+//
+//  y 10 +--------------------+
+//       |   G                |
+//     5 |===W1========W2=====|
+//       |   S                |
+//     0 +--------------------+ x
+//           2 3       8 9
+TEST(Deformation, PathsThroughDifferentWindowsOfUnequalLengthAreNotDeformable)
+{
+    const auto si = planarWorld(10, 10, {{0, 4.8, 2, 5.2}, {3, 4.8, 8, 5.2}, {9, 4.8, 10, 5.2}}, 0.001);
+    const auto straight = polyline(si, {{2.5, 1}, {2.5, 9}});
+    const auto detour = polyline(si, {{2.5, 1}, {8.5, 4}, {8.5, 6}, {2.5, 9}});
+    ASSERT_TRUE(straight.check());
+    ASSERT_TRUE(detour.check());
+    EXPECT_EQ(uvdDeformable(straight, detour, 0.05, never), false);
+    EXPECT_EQ(uvdDeformable(detour, straight, 0.05, never), false);
+}
+
+TEST(Deformation, AnInterruptedCheckHasNoAnswer)
+{
+    const auto si = planarWorld(5, 4, {box});
+    const auto low = polyline(si, {{0.5, 2}, {1, 0.5}, {4, 0.5}, {4.5, 2}});
+    const auto high = polyline(si, {{0.5, 2}, {1.2, 1.2}, {3.8, 1.2}, {4.5, 2}});
+    const ompl::base::PlannerTerminationCondition stop([] { return true; });
+    EXPECT_EQ(uvdDeformable(low, high, 0.05, stop), std::nullopt);
+}

@@ -80,6 +80,31 @@ TEST(PathGraph, SearchesFromTheGraphsOwnStartAndGoal)
               (std::multiset<std::vector<std::size_t>>{{2, 3}, {2, 0, 3}, {2, 1, 3}, {2, 0, 1, 3}, {2, 1, 0, 3}}));
 }
 
+TEST(PathGraph, MeasuresAGraphWithPortalsThroughThem)
+{
+    //  start (0,0) - vertex 2 - goal (4,0); the edge paths detour through
+    //  a far vertex (lengths 10 each), their portals lie on the straight line.
+    const auto si = test::planarWorld(10, 10, {});
+    const auto points = test::polyline(si, {{0, 0}, {4, 0}, {1, 0}, {3, 0}});
+    PathGraph g;
+    g.graph = PathGraph::Graph(3);
+    g.start = 0;
+    g.goal = 1;
+    g.si = si;
+    g.startState = points.getState(0);
+    g.goalState = points.getState(1);
+    auto portal = [&](unsigned int i) {
+        return std::make_shared<ompl::base::ScopedState<>>(si->getStateSpace(), points.getState(i));
+    };
+    boost::add_edge(0, 2, PathGraphEdge{nullptr, 10.0, portal(2)}, g.graph);
+    boost::add_edge(2, 1, PathGraphEdge{nullptr, 10.0, portal(3)}, g.graph);
+    // Through the portals: 1 + 2 + 1 = 4, not 20.
+    const auto paths = findSimplePaths(g, 4.5, 10, never);
+    ASSERT_EQ(paths.size(), 1u);
+    EXPECT_DOUBLE_EQ(paths[0].length, 4.0);
+    EXPECT_TRUE(findSimplePaths(g, 3.9, 10, never).empty());
+}
+
 TEST(PathGraph, StopsAtTheRawPathLimit)
 {
     EXPECT_EQ(findSimplePaths(diamond(), 100.0, 2, never).size(), 2u);

@@ -103,4 +103,8 @@ TEST(PaperScenes, BuildingHasDoorsWallsAndFloors)
     EXPECT_FALSE(world.capsuleFree({-11, 0, 1.2}, {-9, 0, 1.2}, r));
     // The roof reaches the top of the volume: no way over the building.
     EXPECT_FALSE(world.sphereFree({0, 0, 6.0}, r));
+    // The ground at z = 0 and the back plane at y = 20 are obstacles too.
+    EXPECT_FALSE(world.sphereFree({-13, 0, 0.15}, r));
+    EXPECT_TRUE(world.sphereFree({-13, 0, 0.25}, r));
+    EXPECT_FALSE(world.sphereFree({0, 19.85, 1}, r));
 }
