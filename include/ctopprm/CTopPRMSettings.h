@@ -26,8 +26,10 @@ namespace ctopprm
         /// kappa_p: the path search drops a branch longer than kappa_p x the
         /// roadmap's shortest path (unitless).
         double kappaP{1.8};
-        /// The path search stops after this many raw paths.
-        unsigned int maxRawPaths{2000};
+        /// The path search stops after this many raw paths. Each is shortened
+        /// before it is filtered, so this bounds the filtering time (about 5 ms a
+        /// path in the building, measured in docs/benchmarks.md).
+        unsigned int maxRawPaths{500};
 
         /// Throws std::invalid_argument naming the first field out of range,
         /// or min_clusters above max_clusters.
