@@ -8,10 +8,14 @@
 #include <ompl/base/goals/GoalRegion.h>
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/base/spaces/SE3StateSpace.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/util/Time.h>
 
 #include <gtest/gtest.h>
+
+#include <functional>
+#include <set>
 
 using namespace ctopprm;
 namespace ob = ompl::base;
@@ -261,4 +265,103 @@ TEST(CTopPRM, PlansInSE2WithALambdaValidityChecker)
         return y / static_cast<double>(p.getStateCount() - 2) > 3;
     };
     EXPECT_NE(above(paths[0]), above(paths[1]));
+}
+
+namespace
+{
+    //  A wall across x = 5 (thickness 1) with two windows, y in [1, 3] and
+    //  y in [7, 9], every other coordinate free; start and goal on either
+    //  side at y = 5: two classes of equal length. Returns, per seed, the
+    //  windows the returned paths pass ("A", "B").
+    std::set<std::string> windowsPassed(const og::SimpleSetup &ss, int xIndex, int yIndex)
+    {
+        std::set<std::string> passed;
+        for (const auto &p : solutions(ss))
+            for (std::size_t i = 0; i + 1 < p.getStateCount(); ++i)
+            {
+                std::vector<double> a, b;
+                ss.getStateSpace()->copyToReals(a, p.getState(static_cast<unsigned int>(i)));
+                ss.getStateSpace()->copyToReals(b, p.getState(static_cast<unsigned int>(i + 1)));
+                if ((a[xIndex] - 5) * (b[xIndex] - 5) <= 0 && a[xIndex] != b[xIndex])
+                {
+                    const double t = (5 - a[xIndex]) / (b[xIndex] - a[xIndex]);
+                    passed.insert(a[yIndex] + t * (b[yIndex] - a[yIndex]) < 5 ? "A" : "B");
+                }
+            }
+        return passed;
+    }
+
+    bool inWall(double x, double y, double radius)
+    {
+        const bool inSlab = x > 4.5 - radius && x < 5.5 + radius;
+        const bool inWindow = (y > 1 + radius && y < 3 - radius) || (y > 7 + radius && y < 9 - radius);
+        return inSlab && !inWindow;
+    }
+
+    /// Runs CTopPRM with seeds 1..20 and counts the runs that return both windows.
+    int runsWithBothWindows(const std::function<og::SimpleSetupPtr()> &make, int xIndex, int yIndex)
+    {
+        int both = 0;
+        for (unsigned int seed = 1; seed <= 20; ++seed)
+        {
+            auto ss = make();
+            auto planner = std::make_shared<CTopPRM>(ss->getSpaceInformation());
+            planner->params().setParam("seed", std::to_string(seed));
+            planner->params().setParam("samples", "300");
+            ss->setPlanner(planner);
+            EXPECT_EQ(ss->solve(10.0), ob::PlannerStatus::EXACT_SOLUTION);
+            for (const auto &p : solutions(*ss))
+                EXPECT_TRUE(p.check());
+            both += windowsPassed(*ss, xIndex, yIndex).size() == 2;
+        }
+        return both;
+    }
+} // namespace
+
+TEST(CTopPRM, FindsBothWindowsOfAWallInR4)
+{
+    auto make = [] {
+        auto space = std::make_shared<ob::RealVectorStateSpace>(4);
+        space->setBounds(0, 10);
+        auto ss = std::make_shared<og::SimpleSetup>(space);
+        const ob::SpaceInformation *si = ss->getSpaceInformation().get();
+        ss->setStateValidityChecker([si](const ob::State *s) {
+            const auto *v = s->as<ob::RealVectorStateSpace::StateType>();
+            return si->satisfiesBounds(s) && !inWall(v->values[0], v->values[1], 0.2);
+        });
+        ss->getSpaceInformation()->setStateValidityCheckingResolution(0.005);
+        ob::ScopedState<> start(space), goal(space);
+        start = std::vector<double>{1, 5, 5, 5};
+        goal = std::vector<double>{9, 5, 5, 5};
+        ss->setStartAndGoalStates(start, goal);
+        return ss;
+    };
+    EXPECT_GE(runsWithBothWindows(make, 0, 1), 19);
+}
+
+TEST(CTopPRM, FindsBothWindowsOfAWallInSE3)
+{
+    auto make = [] {
+        auto space = std::make_shared<ob::SE3StateSpace>();
+        ob::RealVectorBounds bounds(3);
+        bounds.setLow(0);
+        bounds.setHigh(10);
+        space->setBounds(bounds);
+        auto ss = std::make_shared<og::SimpleSetup>(space);
+        const ob::SpaceInformation *si = ss->getSpaceInformation().get();
+        // A sphere-sized rigid body: its orientation never collides.
+        ss->setStateValidityChecker([si](const ob::State *s) {
+            const auto *v = s->as<ob::SE3StateSpace::StateType>();
+            return si->satisfiesBounds(s) && !inWall(v->getX(), v->getY(), 0.2);
+        });
+        ss->getSpaceInformation()->setStateValidityCheckingResolution(0.005);
+        ob::ScopedState<ob::SE3StateSpace> start(space), goal(space);
+        start->setXYZ(1, 5, 5);
+        start->rotation().setIdentity();
+        goal->setXYZ(9, 5, 5);
+        goal->rotation().setIdentity();
+        ss->setStartAndGoalStates(start, goal);
+        return ss;
+    };
+    EXPECT_GE(runsWithBothWindows(make, 0, 1), 19);
 }

@@ -114,33 +114,9 @@ namespace ctopprm
         if (allFree)
             return true;
 
-        const auto band = static_cast<std::size_t>(std::ceil(std::abs(a.length() - b.length()) / uvdResolution)) + 1;
-        // Every monotone matching meets each sample of a at some sample of b
-        // within the band: a sample of a that sees none of them refutes it
-        // at once, before the walk below is tried.
-        for (const std::size_t k : coarseToFineOrder(n))
-        {
-            bool seen = false;
-            for (std::size_t d = 0; d <= band && !seen; ++d)
-                for (const std::size_t j : {k + d, k >= d ? k - d : n})
-                {
-                    if (j >= n)
-                        continue;
-                    const auto free = chords.free(k, j);
-                    if (!free)
-                        return std::nullopt;
-                    if (*free)
-                    {
-                        seen = true;
-                        break;
-                    }
-                }
-            if (!seen)
-                return false;
-        }
-
         // A monotone walk from (0, 0) to (n-1, n-1): the diagonal step first,
         // then the step that brings the two back towards equal fractions.
+        const auto band = static_cast<std::size_t>(std::ceil(std::abs(a.length() - b.length()) / uvdResolution)) + 1;
         std::size_t i = 0;
         std::size_t j = 0;
         while (i + 1 < n || j + 1 < n)
