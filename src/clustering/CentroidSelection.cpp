@@ -90,9 +90,14 @@ namespace ctopprm
             return paths.deformable(clustering, c, ptc).value_or(true);
         };
         const auto always = [](const Connection &) { return true; };
+        const auto &si = *roadmap.spaceInformation();
+        const BridgeDistance bridgeDistance = [&](const ClusterBridge &x, const ClusterBridge &y) {
+            return si.distance(roadmap.state(x.u), roadmap.state(y.u)) +
+                   si.distance(roadmap.state(x.v), roadmap.state(y.v));
+        };
         while (clustering.clusterCount() < settings.maxClusters && !ptc)
         {
-            const auto connections = findConnections(graph, clustering);
+            const auto connections = findConnections(graph, clustering, bridgeDistance);
             auto centroid = chooseCentroid(connections, clustering, false, connectionDeformable);
             if (!centroid && !ptc)
                 centroid = chooseCycleCentroid(longestCycles(graph, clustering), clustering, cycleDeformable);

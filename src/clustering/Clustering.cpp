@@ -73,9 +73,11 @@ namespace ctopprm
         settle(graph, clustering, heap);
     }
 
-    std::vector<Connection> findConnections(const RoadmapGraph &graph, const Clustering &c)
+    std::vector<Connection> findConnections(const RoadmapGraph &graph, const Clustering &c,
+                                            const BridgeDistance &bridgeDistance)
     {
         std::map<std::pair<int, int>, Connection> pairs;
+        std::map<std::pair<int, int>, std::vector<ClusterBridge>> bridges;
         for (const auto e : boost::make_iterator_range(boost::edges(graph)))
         {
             Vertex u = boost::source(e, graph);
@@ -87,6 +89,8 @@ namespace ctopprm
                 std::swap(u, v);
             const ClusterBridge bridge{u, v, c.distance[u] + graph[e].length + c.distance[v]};
             const auto key = std::make_pair(c.cluster[u], c.cluster[v]);
+            if (bridgeDistance)
+                bridges[key].push_back(bridge);
             const auto [it, isNew] = pairs.try_emplace(key, Connection{key.first, key.second, bridge, bridge});
             if (isNew)
                 continue;
@@ -96,8 +100,26 @@ namespace ctopprm
                 it->second.longest = bridge;
         }
         std::vector<Connection> connections;
-        for (auto &entry : pairs)
-            connections.push_back(entry.second);
+        for (auto &[key, connection] : pairs)
+        {
+            connections.push_back(connection);
+            if (!bridgeDistance)
+                continue;
+            const ClusterBridge *farthest = nullptr;
+            double far = -1.0;
+            for (const auto &bridge : bridges[key])
+            {
+                const double d = bridgeDistance(connection.shortest, bridge);
+                if (d > far)
+                {
+                    far = d;
+                    farthest = &bridge;
+                }
+            }
+            auto same = [](const ClusterBridge &x, const ClusterBridge &y) { return x.u == y.u && x.v == y.v; };
+            if (farthest != nullptr && !same(*farthest, connection.shortest) && !same(*farthest, connection.longest))
+                connections.push_back(Connection{key.first, key.second, connection.shortest, *farthest});
+        }
         return connections;
     }
 

@@ -2,6 +2,7 @@
 
 #include "pipeline/Roadmap.h"
 
+#include <functional>
 #include <vector>
 
 namespace ctopprm
@@ -48,9 +49,17 @@ namespace ctopprm
         ClusterBridge longest;
     };
 
+    /// How far apart two bridges of one pair of clusters are.
+    using BridgeDistance = std::function<double(const ClusterBridge &, const ClusterBridge &)>;
+
     /// Every pair of touching clusters, ordered by (a, b), from the final
-    /// distances (never tentative ones).
-    std::vector<Connection> findConnections(const RoadmapGraph &graph, const Clustering &clustering);
+    /// distances (never tentative ones). With \p bridgeDistance, a pair whose
+    /// bridge farthest from its P_min is neither P_min nor P_max is listed a
+    /// second time, with that bridge as its longest: two clusters that touch
+    /// through two windows of similar cost may have P_min and P_max in one
+    /// window (a departure from the paper, docs/algorithm.md).
+    std::vector<Connection> findConnections(const RoadmapGraph &graph, const Clustering &clustering,
+                                            const BridgeDistance &bridgeDistance = {});
 
     /// The roadmap vertices of a bridge's path: centroid a ... u, v ... centroid b.
     std::vector<Vertex> bridgePath(const Clustering &clustering, const ClusterBridge &bridge);

@@ -178,3 +178,32 @@ TEST(Clustering, ATreeHasNoCycle)
     // An edge between two clusters closes no cycle inside either.
     EXPECT_TRUE(longestCycles(g, clusterRoadmap(g, {0, 3})).empty());
 }
+
+//  Two clusters that touch through three bridges: 1-2 (cost 3), 6-7 (cost 4),
+//  5-4 (cost 9). P_min is 1-2 and P_max 5-4; the bridge farthest from P_min
+//  by the distance given is 6-7, so the pair is listed again with it.
+TEST(Clustering, ListsAPairAgainWithItsBridgeFarthestFromPMin)
+{
+    RoadmapGraph g(8);
+    auto edge = [&](Vertex u, Vertex v, double w) { boost::add_edge(u, v, RoadmapEdge{w}, g); };
+    edge(0, 1, 1);
+    edge(1, 2, 1);
+    edge(2, 3, 1);
+    edge(0, 5, 1);
+    edge(5, 4, 4);
+    edge(4, 3, 4);
+    edge(0, 6, 1.5);
+    edge(6, 7, 1);
+    edge(7, 3, 1.5);
+    const auto c = clusterRoadmap(g, {0, 3});
+    // Far means: the bridge's cluster-0 end is 6.
+    const BridgeDistance distance = [](const ClusterBridge &, const ClusterBridge &b) { return b.u == 6 ? 1.0 : 0.0; };
+    const auto connections = findConnections(g, c, distance);
+    ASSERT_EQ(connections.size(), 2u);
+    EXPECT_EQ(connections[0].longest.u, 5u);
+    EXPECT_EQ(connections[1].shortest.u, 1u);
+    EXPECT_EQ(connections[1].longest.u, 6u);
+    EXPECT_DOUBLE_EQ(connections[1].longest.cost, 4.0);
+    // Without a distance, one entry per pair.
+    EXPECT_EQ(findConnections(g, c).size(), 1u);
+}
