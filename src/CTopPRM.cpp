@@ -60,7 +60,7 @@ namespace ctopprm
 
     std::optional<ompl::geometric::PathGeometric> CTopPRM::roadmapPath() const
     {
-        return toPath(run_->roadmap, *run_->shortest);
+        return run_->shortestPath();
     }
 
     void CTopPRM::getPlannerData(ompl::base::PlannerData &data) const

@@ -53,7 +53,7 @@ namespace ctopprm
 
     std::optional<ompl::geometric::PathGeometric> BlockingSpheresPRM::roadmapPath() const
     {
-        return toPath(run_->roadmap, *run_->shortest);
+        return run_->shortestPath();
     }
 
     void BlockingSpheresPRM::getPlannerData(ompl::base::PlannerData &data) const

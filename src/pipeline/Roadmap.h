@@ -137,6 +137,8 @@ namespace ctopprm
         /// buildConnectedRoadmap(), its size reported into \p statistics; true once connected.
         bool build(SeededSampler &sampler, const RoadmapSettings &settings,
                    const ompl::base::PlannerTerminationCondition &ptc, PlannerStatistics &statistics);
+        /// The shortest start-goal path as an OMPL path; build() must have returned true.
+        ompl::geometric::PathGeometric shortestPath() const { return toPath(roadmap, *shortest); }
 
         Roadmap roadmap;
         std::optional<RoadmapPath> shortest;

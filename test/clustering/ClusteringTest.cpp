@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <tuple>
+
 #include <random>
 
 using namespace ctopprm;
@@ -98,16 +100,22 @@ TEST(Clustering, IncrementalCentroidMatchesFullRecomputation)
 //        5 --4-- 4
 //
 //  The upper way is the shortest connection, the lower way the longest.
+namespace
+{
+    /// The ring above, with \p extra more vertices (no edges) after its six.
+    RoadmapGraph ring(std::size_t extra)
+    {
+        RoadmapGraph g(6 + extra);
+        for (const auto &[u, v, w] : std::vector<std::tuple<Vertex, Vertex, double>>{
+                 {0, 1, 1}, {1, 2, 1}, {2, 3, 1}, {0, 5, 1}, {5, 4, 4}, {4, 3, 4}})
+            boost::add_edge(u, v, RoadmapEdge{w}, g);
+        return g;
+    }
+} // namespace
+
 TEST(Clustering, FindsShortestAndLongestConnectionBetweenTwoClusters)
 {
-    RoadmapGraph g(6);
-    auto edge = [&](Vertex u, Vertex v, double w) { boost::add_edge(u, v, RoadmapEdge{w}, g); };
-    edge(0, 1, 1);
-    edge(1, 2, 1);
-    edge(2, 3, 1);
-    edge(0, 5, 1);
-    edge(5, 4, 4);
-    edge(4, 3, 4);
+    const auto g = ring(0);
     const auto c = clusterRoadmap(g, {0, 3});
     // Distances from {0, 3}: 1:1 (c0), 2:1 (c1), 5:1 (c0), 4:4 (c1, via 3).
     EXPECT_EQ(c.cluster, (std::vector<int>{0, 0, 1, 1, 1, 0}));
@@ -184,17 +192,10 @@ TEST(Clustering, ATreeHasNoCycle)
 //  by the distance given is 6-7, so the pair is listed again with it.
 TEST(Clustering, ListsAPairAgainWithItsBridgeFarthestFromPMin)
 {
-    RoadmapGraph g(8);
-    auto edge = [&](Vertex u, Vertex v, double w) { boost::add_edge(u, v, RoadmapEdge{w}, g); };
-    edge(0, 1, 1);
-    edge(1, 2, 1);
-    edge(2, 3, 1);
-    edge(0, 5, 1);
-    edge(5, 4, 4);
-    edge(4, 3, 4);
-    edge(0, 6, 1.5);
-    edge(6, 7, 1);
-    edge(7, 3, 1.5);
+    auto g = ring(2);
+    boost::add_edge(0, 6, RoadmapEdge{1.5}, g);
+    boost::add_edge(6, 7, RoadmapEdge{1.0}, g);
+    boost::add_edge(7, 3, RoadmapEdge{1.5}, g);
     const auto c = clusterRoadmap(g, {0, 3});
     // Far means: the bridge's cluster-0 end is 6.
     const BridgeDistance distance = [](const ClusterBridge &, const ClusterBridge &b) { return b.u == 6 ? 1.0 : 0.0; };

@@ -9,18 +9,25 @@ using namespace ctopprm;
 namespace
 {
     const ompl::base::PlannerTerminationCondition never = ompl::base::plannerNonTerminatingCondition();
+
+    /// The diamond roadmap clustered from its start and goal, and its connection paths.
+    struct Clustered
+    {
+        test::DiamondRoadmap w;
+        Clustering clustering = clusterRoadmap(w.roadmap->graph(), {w.roadmap->start(), w.roadmap->goal()});
+        std::vector<Connection> connections = findConnections(w.roadmap->graph(), clustering);
+        PlannerStatistics statistics;
+        ConnectionPaths paths{*w.roadmap, 0.05, statistics};
+    };
 } // namespace
 
 TEST(ConnectionPaths, AConnectionRoundBothSidesOfTheBlockIsNotDeformableAndCheckedOnce)
 {
-    test::DiamondRoadmap w;
-    const auto clustering = clusterRoadmap(w.roadmap->graph(), {w.roadmap->start(), w.roadmap->goal()});
-    const auto connections = findConnections(w.roadmap->graph(), clustering);
+    Clustered c;
+    auto &[w, clustering, connections, statistics, paths] = c;
     ASSERT_EQ(connections.size(), 1u);
     EXPECT_EQ(connections[0].shortest.u, test::DiamondRoadmap::a);
     EXPECT_EQ(connections[0].longest.u, test::DiamondRoadmap::b);
-    PlannerStatistics statistics;
-    ConnectionPaths paths(*w.roadmap, 0.05, statistics);
     EXPECT_EQ(paths.deformable(clustering, connections[0], never), false);
     EXPECT_EQ(statistics[Statistic::uvdChecks], 1.0);
     EXPECT_EQ(paths.deformable(clustering, connections[0], never), false);
@@ -29,11 +36,8 @@ TEST(ConnectionPaths, AConnectionRoundBothSidesOfTheBlockIsNotDeformableAndCheck
 
 TEST(ConnectionPaths, AnInterruptedCheckHasNoAnswerAndIsNotRemembered)
 {
-    test::DiamondRoadmap w;
-    const auto clustering = clusterRoadmap(w.roadmap->graph(), {w.roadmap->start(), w.roadmap->goal()});
-    const auto connections = findConnections(w.roadmap->graph(), clustering);
-    PlannerStatistics statistics;
-    ConnectionPaths paths(*w.roadmap, 0.05, statistics);
+    Clustered c;
+    auto &[w, clustering, connections, statistics, paths] = c;
     const ompl::base::PlannerTerminationCondition stop([] { return true; });
     EXPECT_EQ(paths.deformable(clustering, connections[0], stop), std::nullopt);
     EXPECT_EQ(paths.deformable(clustering, connections[0], never), false);
@@ -41,11 +45,8 @@ TEST(ConnectionPaths, AnInterruptedCheckHasNoAnswerAndIsNotRemembered)
 
 TEST(ConnectionPaths, ABridgesPathRunsCentroidToCentroidShortenedAndFree)
 {
-    test::DiamondRoadmap w;
-    const auto clustering = clusterRoadmap(w.roadmap->graph(), {w.roadmap->start(), w.roadmap->goal()});
-    const auto connections = findConnections(w.roadmap->graph(), clustering);
-    PlannerStatistics statistics;
-    ConnectionPaths paths(*w.roadmap, 0.05, statistics);
+    Clustered c;
+    auto &[w, clustering, connections, statistics, paths] = c;
     const auto path = paths.path(clustering, connections[0].shortest, never);
     ASSERT_GE(path->getStateCount(), 2u);
     EXPECT_TRUE(path->check());
