@@ -139,7 +139,7 @@ TEST_F(CommandLine, PlannerParametersFromTheCommandLine)
 {
     write("block.obj", blockObj);
     const auto json = dir_ / "p.json";
-    const auto r = run("plan " + write("tiny.yaml", tiny).string() + " --set kappa_s=1.2 --set samples=150 --json " +
+    const auto r = run("plan " + write("tiny.yaml", tiny).string() + " --set kappa_s=1.2 --set samples=1.5e2 --json " +
                        json.string());
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(nlohmann::json::parse(slurp(json))["planner_properties"]["roadmap vertices INTEGER"], "150");
@@ -176,6 +176,13 @@ TEST_F(CommandLine, BadInputGetsOneLineExitTwoAndNoOutputFile)
         {"plan " + good + " --query nowhere", "has no query 'nowhere' (it has: q)"},
         {"plan " + good + " --planner Magic", "unknown planner 'Magic'"},
         {"plan " + good + " --set warp=9", "planner CTopPRM has no setting 'warp'"},
+        {"plan " + good + " --set neighbours=7.9", "--set: setting neighbours: '7.9' is not a whole number"},
+        {"plan " + good + " --set samples=500abc", "--set: setting samples: '500abc' is not a number"},
+        {"plan " + good + " --set seed=-1", "--set: setting seed: -1 is outside [0, 4294967295]"},
+        {"plan " + good + " --set samples=1e10", "--set: setting samples: 1e+10 is outside [3, 1e+07]"},
+        {"plan " + good + " --set samples=0", "--set: setting samples: 0 is outside [3, 1e+07]"},
+        {"plan " + good + " --set kappa_s=nan", "--set: setting kappa_s: 'nan' is not a number"},
+        {"plan " + good + " --set kappa_s=inf", "--set: setting kappa_s: 'inf' is not a number"},
         {"plan " + good + " --time-limit -1", "--time-limit: must be positive"},
         {"plan " + (dir_ / "none.yaml").string(), "none.yaml: no such scene file"},
         {"plan " + good + " --motion-validator sloppy", "motion-validator"},
