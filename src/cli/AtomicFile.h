@@ -1,11 +1,14 @@
 #pragma once
 
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace ctopprm::cli
 {
-    /// Writes \p content to \p path through a temporary file in the same
-    /// folder and a rename, so \p path is either absent, as before, or whole.
-    /// Throws std::runtime_error naming the path when it cannot be written.
-    void writeFileAtomically(const std::string &path, const std::string &content);
+    /// Writes each (path, content) through a temporary file in the path's
+    /// folder, and renames them only once every one is written: either all
+    /// paths are whole, or none is touched. Throws std::runtime_error naming
+    /// the first path that cannot be written.
+    void writeFilesAtomically(const std::vector<std::pair<std::string, std::string>> &files);
 } // namespace ctopprm::cli

@@ -97,10 +97,14 @@ namespace ctopprm::cli
 
     int runPlan(const PlanOptions &options, std::ostream &out)
     {
-        if (!(options.timeLimit > 0.0))
-            throw std::invalid_argument("--time-limit: must be positive, got " + std::to_string(options.timeLimit));
+        // OMPL's timed termination condition overflows far below inf (1e300 s stops at once).
+        if (!(options.timeLimit > 0.0) || !(options.timeLimit <= maxTimeLimit))
+            throw std::invalid_argument("--time-limit: must be a number of seconds in (0, " +
+                                        formatNumber(maxTimeLimit) + "], got " + formatNumber(options.timeLimit));
+        if (options.query && options.query->empty())
+            throw std::invalid_argument("--query: must not be empty");
         const scene::Scene scene = scene::loadScene(options.scenePath);
-        const scene::Query &query = options.query.empty() ? scene.defaultQuery() : scene.query(options.query);
+        const scene::Query &query = options.query ? scene.query(*options.query) : scene.defaultQuery();
         // The first RNG of the process takes this seed; CTopPRM also gets it as its own.
         ompl::RNG::setSeed(options.seed);
         auto setup = scene::makeSimpleSetup(scene, query, options.motionCheck.value_or(scene.motionCheck));
@@ -133,13 +137,16 @@ namespace ctopprm::cli
             out << "  path " << i + 1 << ": length " << std::setprecision(3) << result.paths[i].length << " m, gates "
                 << scene::labelText(result.paths[i].label) << "\n";
 
+        // Every output is rendered first and written together: a run writes all or none.
+        std::vector<std::pair<std::string, std::string>> outputs;
         if (!options.jsonPath.empty())
-            writeFileAtomically(options.jsonPath, planResultJson(scene, query, options, result));
+            outputs.emplace_back(options.jsonPath, planResultJson(scene, query, options, result));
         if (!options.svgPath.empty())
         {
             const SvgOverlay overlay = options.layers.needPlannerData() ? roadmapOverlay(data, position) : SvgOverlay{};
-            writeFileAtomically(options.svgPath, renderSvg(scene, query, result.paths, overlay, options.layers));
+            outputs.emplace_back(options.svgPath, renderSvg(scene, query, result.paths, overlay, options.layers));
         }
+        writeFilesAtomically(outputs);
         return result.solved ? 0 : 1;
     }
 } // namespace ctopprm::cli

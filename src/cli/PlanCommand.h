@@ -20,10 +20,14 @@ namespace ctopprm::cli
         bool needPlannerData() const { return roadmap || clusters || clusterGraph; }
     };
 
+    /// The longest --time-limit, in seconds (a year): OMPL's timed
+    /// termination condition overflows long before infinity.
+    inline constexpr double maxTimeLimit = 365.0 * 24 * 3600;
+
     struct PlanOptions
     {
         std::string scenePath;
-        std::string query; ///< empty: the scene's first query
+        std::optional<std::string> query; ///< none: the scene's first query
         std::string planner{"CTopPRM"};
         unsigned int seed{1};
         double timeLimit{10.0}; ///< seconds

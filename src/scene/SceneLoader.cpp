@@ -363,8 +363,15 @@ namespace ctopprm::scene
                     f.has("rotation") ? rotationFromDegrees(f["rotation"]) : Eigen::Matrix3d::Identity();
                 const Eigen::Vector3d translation =
                     f.has("translation") ? Eigen::Vector3d(f["translation"].vector(3)) : Eigen::Vector3d::Zero();
-                for (auto &v : mesh.vertices)
+                for (std::size_t i = 0; i < mesh.vertices.size(); ++i)
+                {
+                    auto &v = mesh.vertices[i];
                     v = rotation * (scale * v) + translation;
+                    // A vertex at NaN or infinity collides with nothing: refuse it, never fail open.
+                    if (!v.allFinite())
+                        fileField.fail("vertex " + std::to_string(i + 1) +
+                                       " of the mesh is not finite after scale, rotation and translation");
+                }
                 scene_.obstacles.emplace_back(std::move(mesh));
             }
 

@@ -145,9 +145,24 @@ TEST_F(CommandLine, PlannerParametersFromTheCommandLine)
     EXPECT_EQ(nlohmann::json::parse(slurp(json))["planner_properties"]["roadmap vertices INTEGER"], "150");
 }
 
+TEST_F(CommandLine, WritesEveryOutputOrNone)
+{
+    write("block.obj", blockObj);
+    const auto json = write("kept.json", "old");
+    const auto r = run("plan " + write("tiny.yaml", tiny).string() + " --json " + json.string() +
+                       " --svg /nonexistent-folder/x.svg");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("/nonexistent-folder/x.svg: cannot write"), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_EQ(slurp(json), "old") << "the JSON was replaced although the SVG could not be written";
+    for (const auto &entry : fs::directory_iterator(dir_))
+        EXPECT_NE(entry.path().filename().string().rfind(".kept.json.", 0), 0u) << "temporary left: " << entry.path();
+}
+
 TEST_F(CommandLine, BadInputGetsOneLineExitTwoAndNoOutputFile)
 {
     write("block.obj", blockObj);
+    write("nan.obj", "v 8 5 0\nv nan 5 0\nv 8 6 0\nf 1 2 3\n");
     int variants = 0;
     auto variant = [&](const std::string &from, const std::string &to) {
         std::string text = tiny;
@@ -183,7 +198,14 @@ TEST_F(CommandLine, BadInputGetsOneLineExitTwoAndNoOutputFile)
         {"plan " + good + " --set samples=0", "--set: setting samples: 0 is outside [3, 1e+07]"},
         {"plan " + good + " --set kappa_s=nan", "--set: setting kappa_s: 'nan' is not a number"},
         {"plan " + good + " --set kappa_s=inf", "--set: setting kappa_s: 'inf' is not a number"},
-        {"plan " + good + " --time-limit -1", "--time-limit: must be positive"},
+        {"plan " + good + " --time-limit -1", "--time-limit: must be a number of seconds in (0, 31536000], got -1"},
+        {"plan " + good + " --time-limit inf", "--time-limit: must be a number of seconds in (0, 31536000], got inf"},
+        {"plan " + good + " --time-limit 1e300", "--time-limit: must be a number of seconds in (0, 31536000]"},
+        {"plan " + good + " --query ''", "--query: must not be empty"},
+        {"plan " + variant("file: block.obj", "file: nan.obj"),
+         "obstacles[1].file: vertex 2 of the mesh is not finite after scale, rotation and translation"},
+        {"plan " + variant("file: block.obj}", "file: block.obj, scale: 1e308}"),
+         "obstacles[1].file: vertex 1 of the mesh is not finite"},
         {"plan " + (dir_ / "none.yaml").string(), "none.yaml: no such scene file"},
         {"plan " + good + " --motion-validator sloppy", "motion-validator"},
         {"plan", "scene is required"},
