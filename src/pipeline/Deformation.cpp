@@ -53,15 +53,19 @@ namespace ctopprm
             }
 
         private:
-            /// A free motion, or one whose points every uvdResolution are valid.
+            /// A chord no longer than uvdResolution (below the resolution of
+            /// the check, whatever the validity of its ends: a path and a copy
+            /// of it are one class), a free motion, or one whose points every
+            /// uvdResolution are valid.
             bool visible(const ompl::base::State *p, const ompl::base::State *q) const
             {
                 const auto &si = *a_.spaceInformation();
+                const double length = si.distance(p, q);
+                if (length <= uvdResolution_)
+                    return true;
                 if (si.checkMotion(p, q))
                     return true;
-                const auto pieces = static_cast<std::size_t>(std::ceil(si.distance(p, q) / uvdResolution_));
-                if (pieces <= 1)
-                    return false;
+                const auto pieces = static_cast<std::size_t>(std::ceil(length / uvdResolution_));
                 ompl::base::State *between = si.allocState();
                 bool valid = true;
                 for (const std::size_t k : coarseToFineOrder(pieces + 1))

@@ -29,7 +29,10 @@ namespace ctopprm
     /// behind). A chord also counts as free when its points every
     /// uvdResolution are valid states, as in the paper's point-wise checks:
     /// taut paths round one corner differ by chords that cut the corner by a
-    /// millimetre, which an exact motion validator rejects.
+    /// millimetre, which an exact motion validator rejects. A chord no longer
+    /// than uvdResolution is below the check's resolution and free whatever
+    /// the validity of its ends, so a path and a copy of it are one class even
+    /// where a discrete motion validator let the path graze an obstacle.
     ///
     /// True when deformable, false when not; nothing when \p ptc fired
     /// before the answer was known.

@@ -113,3 +113,13 @@ TEST(Deformation, AnInterruptedCheckHasNoAnswer)
     const ompl::base::PlannerTerminationCondition stop([] { return true; });
     EXPECT_EQ(uvdDeformable(low, high, 0.05, stop), std::nullopt);
 }
+
+TEST(Deformation, APathAndACopyOfItAreOneClassWhateverItsPoints)
+{
+    // The path runs through the box (as a discrete validator may let it graze one).
+    const auto si = planarWorld(5, 4, {box});
+    const auto through = polyline(si, {{0.5, 2}, {2.5, 2}, {4.5, 2}});
+    ASSERT_FALSE(si->isValid(through.getState(1)));
+    auto copy = through;
+    EXPECT_EQ(uvdDeformable(through, copy, 0.05, never), true);
+}
