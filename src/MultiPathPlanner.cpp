@@ -189,7 +189,16 @@ namespace ctopprm
     double MultiPathPlanner::resolveUvdResolution() const
     {
         const double requested = sharedSettings().uvdResolution;
-        return requested > 0.0 ? requested : si_->getStateValidityCheckingResolution() * si_->getMaximumExtent();
+        const double extent = si_->getMaximumExtent();
+        const double resolution = requested > 0.0 ? requested : si_->getStateValidityCheckingResolution() * extent;
+        // A path is sampled every resolution: beyond a million samples across
+        // the space the UVD check and shortening no longer fit in memory.
+        if (!(resolution > 0.0) || extent / resolution > maxSamplesAcrossSpace)
+            throw ompl::Exception(getName() + "::solve", "uvd_resolution " + formatNumber(resolution) +
+                                                             " is below the space's extent / " +
+                                                             formatNumber(maxSamplesAcrossSpace) + " (" +
+                                                             formatNumber(extent / maxSamplesAcrossSpace) + ")");
+        return resolution;
     }
 
     ompl::base::PlannerStatus MultiPathPlanner::solve(const ompl::base::PlannerTerminationCondition &ptc)

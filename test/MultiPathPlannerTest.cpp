@@ -5,6 +5,7 @@
 #include "TestWorlds.h"
 
 #include <ompl/util/Exception.h>
+#include <ompl/util/Time.h>
 
 #include <gtest/gtest.h>
 
@@ -114,6 +115,21 @@ TEST(MultiPathPlanner, SolveChecksSettingsSetAfterSetup)
     ss->setup();
     ASSERT_TRUE(p->params().setParam("min_clusters", "12"));
     EXPECT_THROW(ss->solve(1.0), ompl::Exception);
+}
+
+TEST(MultiPathPlanner, RefusesAUvdResolutionThatWouldNotFitInMemory)
+{
+    // The block world's extent is about 11.7: 1e-7 would sample a path 10^8 times.
+    for (const auto &name : multiPathPlanners)
+    {
+        auto ss = test::blockProblem();
+        auto p = makePlanner(name, ss->getSpaceInformation());
+        ASSERT_TRUE(p->params().setParam("uvd_resolution", "1e-7"));
+        ss->setPlanner(p);
+        const auto began = ompl::time::now();
+        EXPECT_THROW(ss->solve(10.0), ompl::Exception) << name;
+        EXPECT_LT(ompl::time::seconds(ompl::time::now() - began), 1.0) << name;
+    }
 }
 
 TEST(MultiPathPlanner, EveryPlannerFillsEveryStatisticItRegisters)

@@ -47,7 +47,8 @@ namespace ctopprm
         /// The solve outline above; every stage honours \p ptc.
         ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) final;
         /// Checks the settings; throws ompl::Exception naming the bad one (so
-        /// does solve(), for a parameter set after setup()).
+        /// does solve(), for a parameter set after setup(), and for a UVD
+        /// resolution finer than a millionth of the space's extent).
         void setup() override;
         void clear() override;
         /// Everything these planners build belongs to one query, so this frees as much as clear().
@@ -111,7 +112,11 @@ namespace ctopprm
         /// Reads start and goal; the failure status when one is missing or invalid.
         std::optional<ompl::base::PlannerStatus> readQuery(const ompl::base::PlannerTerminationCondition &ptc);
         std::unique_ptr<SeededSampler> makeSampler() const;
+        /// uvd_resolution, or the space's validity-checking resolution when it
+        /// is 0; throws ompl::Exception when the space's maximum extent holds
+        /// more than maxSamplesAcrossSpace of it.
         double resolveUvdResolution() const;
+        static constexpr double maxSamplesAcrossSpace = 1e6;
         void addSolutions(std::vector<ompl::geometric::PathGeometric> raw,
                           std::optional<ompl::geometric::PathGeometric> fallback, double uvdResolution,
                           const ompl::base::PlannerTerminationCondition &ptc);

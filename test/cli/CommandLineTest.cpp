@@ -198,6 +198,8 @@ TEST_F(CommandLine, BadInputGetsOneLineExitTwoAndNoOutputFile)
         {"plan " + good + " --set samples=0", "--set: setting samples: 0 is outside [3, 1e+07]"},
         {"plan " + good + " --set kappa_s=nan", "--set: setting kappa_s: 'nan' is not a number"},
         {"plan " + good + " --set kappa_s=inf", "--set: setting kappa_s: 'inf' is not a number"},
+        {"plan " + good + " --set uvd_resolution=1e-7",
+         "CTopPRM::solve: uvd_resolution 1e-07 is below the space's extent"},
         {"plan " + good + " --time-limit -1", "--time-limit: must be a number of seconds in (0, 31536000], got -1"},
         {"plan " + good + " --time-limit inf", "--time-limit: must be a number of seconds in (0, 31536000], got inf"},
         {"plan " + good + " --time-limit 1e300", "--time-limit: must be a number of seconds in (0, 31536000]"},
