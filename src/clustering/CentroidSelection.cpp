@@ -29,7 +29,7 @@ namespace ctopprm
     } // namespace
 
     std::optional<Vertex> chooseCentroid(const std::vector<Connection> &connections, const Clustering &clustering,
-                                         bool splitAnyway, const std::function<bool(const Connection &)> &deformable)
+                                         const std::function<bool(const Connection &)> &deformable)
     {
         std::vector<const Connection *> order;
         for (const auto &c : connections)
@@ -42,8 +42,15 @@ namespace ctopprm
             if (candidate && !deformable(*c))
                 return candidate;
         }
-        if (!splitAnyway)
-            return std::nullopt;
+        return std::nullopt;
+    }
+
+    std::optional<Vertex> chooseLongestConnectionCentroid(const std::vector<Connection> &connections,
+                                                          const Clustering &clustering)
+    {
+        std::vector<const Connection *> order;
+        for (const auto &c : connections)
+            order.push_back(&c);
         std::stable_sort(order.begin(), order.end(),
                          [](const Connection *x, const Connection *y) { return x->longest.cost > y->longest.cost; });
         for (const Connection *c : order)
@@ -89,7 +96,6 @@ namespace ctopprm
         const auto cycleDeformable = [&](const ClusterCycle &c) {
             return paths.deformable(clustering, c, ptc).value_or(true);
         };
-        const auto always = [](const Connection &) { return true; };
         const auto &si = *roadmap.spaceInformation();
         const BridgeDistance bridgeDistance = [&](const ClusterBridge &x, const ClusterBridge &y) {
             return si.distance(roadmap.state(x.u), roadmap.state(y.u)) +
@@ -98,11 +104,11 @@ namespace ctopprm
         while (clustering.clusterCount() < settings.maxClusters && !ptc)
         {
             const auto connections = findConnections(graph, clustering, bridgeDistance);
-            auto centroid = chooseCentroid(connections, clustering, false, connectionDeformable);
+            auto centroid = chooseCentroid(connections, clustering, connectionDeformable);
             if (!centroid && !ptc)
                 centroid = chooseCycleCentroid(longestCycles(graph, clustering), clustering, cycleDeformable);
             if (!centroid && !ptc && clustering.clusterCount() < settings.minClusters)
-                centroid = chooseCentroid(connections, clustering, true, always);
+                centroid = chooseLongestConnectionCentroid(connections, clustering);
             if (!centroid || ptc)
                 break;
             addCentroid(graph, clustering, *centroid);

@@ -16,12 +16,17 @@ namespace ctopprm
     /// addCentroids of Algorithm 3. Connections are taken by decreasing
     /// P_max / P_min cost ratio; the first whose P_min and P_max are not
     /// \p deformable gives the new centroid: the end of its P_max bridge
-    /// nearer to its own centroid. When every connection is deformable and
-    /// \p splitAnyway is set (fewer clusters than the minimum), the connection
-    /// with the longest P_max is split all the same. Returns nothing when no
-    /// centroid is to be added.
+    /// nearer to its own centroid. Returns nothing when no centroid is to be
+    /// added.
     std::optional<Vertex> chooseCentroid(const std::vector<Connection> &connections, const Clustering &clustering,
-                                         bool splitAnyway, const std::function<bool(const Connection &)> &deformable);
+                                         const std::function<bool(const Connection &)> &deformable);
+
+    /// Below the minimum number of clusters, when every connection is
+    /// deformable: the connection with the longest P_max is split all the
+    /// same, at the end of that bridge nearer to its own centroid. Nothing
+    /// when no bridge end is free of a centroid.
+    std::optional<Vertex> chooseLongestConnectionCentroid(const std::vector<Connection> &connections,
+                                                          const Clustering &clustering);
 
     /// A split for a cluster that wraps round an obstacle: cycles are taken
     /// longest first; the first whose two tree paths are not \p deformable
@@ -45,7 +50,7 @@ namespace ctopprm
     /// chooseCentroid() first, then, where every connection is deformable,
     /// chooseCycleCentroid() (a departure from the paper: a cluster that
     /// wraps round an obstacle hides a class from the cluster graph), then
-    /// below the minimum the longest connection. It stops when none is
+    /// below the minimum chooseLongestConnectionCentroid(). It stops when none is
     /// added, at the maximum or when \p ptc fires.
     Clustering refineClusters(const Roadmap &roadmap, ConnectionPaths &paths, const RefinementSettings &settings,
                               const ompl::base::PlannerTerminationCondition &ptc);

@@ -134,6 +134,14 @@ namespace ctopprm
             return chain;
         }
 
+        /// \p v's centroid, ..., its parent, \p v.
+        std::vector<Vertex> fromCentroid(const Clustering &c, Vertex v)
+        {
+            auto chain = towardsCentroid(c, v);
+            std::reverse(chain.begin(), chain.end());
+            return chain;
+        }
+
         /// The last vertex the tree paths from the centroid to \p u and to \p v share.
         Vertex commonAncestor(const Clustering &c, Vertex u, Vertex v)
         {
@@ -172,20 +180,15 @@ namespace ctopprm
 
     std::pair<std::vector<Vertex>, std::vector<Vertex>> cyclePaths(const Clustering &c, const ClusterCycle &cycle)
     {
-        auto throughU = towardsCentroid(c, cycle.u);
-        std::reverse(throughU.begin(), throughU.end());
+        auto throughU = fromCentroid(c, cycle.u);
         throughU.push_back(cycle.v);
-        auto toV = towardsCentroid(c, cycle.v);
-        std::reverse(toV.begin(), toV.end());
-        return {std::move(throughU), std::move(toV)};
+        return {std::move(throughU), fromCentroid(c, cycle.v)};
     }
 
     std::vector<Vertex> bridgePath(const Clustering &c, const ClusterBridge &bridge)
     {
-        auto towardsCentroid = [&c](Vertex from) { return ctopprm::towardsCentroid(c, from); };
-        std::vector<Vertex> path = towardsCentroid(bridge.u);
-        std::reverse(path.begin(), path.end());
-        const auto rest = towardsCentroid(bridge.v);
+        std::vector<Vertex> path = fromCentroid(c, bridge.u);
+        const auto rest = towardsCentroid(c, bridge.v);
         path.insert(path.end(), rest.begin(), rest.end());
         return path;
     }

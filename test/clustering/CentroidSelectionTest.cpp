@@ -37,7 +37,7 @@ TEST(CentroidSelection, TakesHighestRatioNonDeformableConnection)
     const auto c = threeClusters();
     // Nothing deformable: (1,2) has the highest ratio; of its longest bridge
     // 4-5, vertex 5 (distance 1) is nearer its centroid than 4 (distance 2).
-    const auto chosen = chooseCentroid(connections(), c, false, [](const Connection &) { return false; });
+    const auto chosen = chooseCentroid(connections(), c, [](const Connection &) { return false; });
     ASSERT_TRUE(chosen);
     EXPECT_EQ(*chosen, 5u);
 }
@@ -46,7 +46,7 @@ TEST(CentroidSelection, SkipsDeformableConnections)
 {
     const auto c = threeClusters();
     // (1,2) is deformable, so (0,1) wins: bridge 3-4, vertex 3 is nearer.
-    const auto chosen = chooseCentroid(connections(), c, false, [](const Connection &k) { return k.a == 1; });
+    const auto chosen = chooseCentroid(connections(), c, [](const Connection &k) { return k.a == 1; });
     ASSERT_TRUE(chosen);
     EXPECT_EQ(*chosen, 3u);
 }
@@ -54,14 +54,14 @@ TEST(CentroidSelection, SkipsDeformableConnections)
 TEST(CentroidSelection, AddsNothingWhenAllDeformableAboveMinimum)
 {
     const auto c = threeClusters();
-    EXPECT_FALSE(chooseCentroid(connections(), c, false, [](const Connection &) { return true; }));
+    EXPECT_FALSE(chooseCentroid(connections(), c, [](const Connection &) { return true; }));
 }
 
 TEST(CentroidSelection, SplitsLongestConnectionBelowMinimum)
 {
     const auto c = threeClusters();
     // All deformable but below the minimum: the longest P_max is (0,1)'s, cost 10.
-    const auto chosen = chooseCentroid(connections(), c, true, [](const Connection &) { return true; });
+    const auto chosen = chooseLongestConnectionCentroid(connections(), c);
     ASSERT_TRUE(chosen);
     EXPECT_EQ(*chosen, 3u);
 }
@@ -71,7 +71,8 @@ TEST(CentroidSelection, NeverChoosesAnExistingCentroid)
     auto c = threeClusters();
     // A bridge straight between two centroids cannot be split.
     const std::vector<Connection> direct{connection(0, 1, {0, 1, 2}, {0, 1, 6})};
-    EXPECT_FALSE(chooseCentroid(direct, c, true, [](const Connection &) { return false; }));
+    EXPECT_FALSE(chooseCentroid(direct, c, [](const Connection &) { return false; }));
+    EXPECT_FALSE(chooseLongestConnectionCentroid(direct, c));
 }
 
 TEST(CentroidSelection, SplitsTheLongestCycleThatWrapsRoundAnObstacle)
