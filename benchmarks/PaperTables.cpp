@@ -81,7 +81,7 @@ namespace
 
     scene::MotionCheck motionCheck(const std::string &name)
     {
-        return name == "discrete" ? scene::MotionCheck::Discrete : scene::MotionCheck::SweptSphere;
+        return *scene::parseMotionCheck(name);
     }
 
     Run runOnce(const Experiment &e, const std::string &plannerName, const std::string &validator, unsigned int seed,
@@ -402,9 +402,9 @@ int main(int argc, char **argv)
     CLI::App app{"Reproduce the CTopPRM paper's tables and figures with ctopprm's planners"};
     app.add_option("--runs", options.runs, "runs per planner and query (seeds 1..R)")->capture_default_str();
     app.add_option("--planners", options.planners, "planners (comma separated)")->delimiter(',')->capture_default_str();
-    app.add_option("--motion-validators", options.validators, "swept_sphere and/or discrete")
+    app.add_option("--motion-validators", options.validators, "swept_sphere, discrete and/or discrete_uninflated")
         ->delimiter(',')
-        ->check(CLI::IsMember({"swept_sphere", "discrete"}))
+        ->check(CLI::IsMember(scene::motionCheckNames))
         ->capture_default_str();
     app.add_option("--scenes", options.scenes, "folder of the paper's scenes")->capture_default_str();
     app.add_option("--only", options.only, "scene names to run (windows-1-3-1, poles, ...)")->delimiter(',');

@@ -16,8 +16,8 @@ namespace ctopprm::cli
             << "  space: " << (scene.planar ? "planar at z = " + std::to_string(scene.planeHeight) : "3d") << "\n"
             << "  bounds: [" << b.min.x() << ", " << b.max.x() << "] x [" << b.min.y() << ", " << b.max.y() << "] x ["
             << b.min.z() << ", " << b.max.z() << "]\n"
-            << "  robot radius: " << scene.robotRadius << ", resolution: " << scene.resolution << ", motion validator: "
-            << (scene.motionCheck == scene::MotionCheck::SweptSphere ? "swept_sphere" : "discrete") << "\n"
+            << "  robot radius: " << scene.robotRadius << ", resolution: " << scene.resolution
+            << ", motion validator: " << scene::motionCheckName(scene.motionCheck) << "\n"
             << "  obstacles: " << world.obstacleCount() << "\n"
             << "  gates: " << scene.gates.size();
         for (const auto &g : scene.gates)

@@ -50,8 +50,10 @@ int main(int argc, char **argv)
                      "what the SVG shows, comma separated: roadmap, clusters, graph, paths (default: paths)")
         ->delimiter(',')
         ->check(CLI::IsMember({"roadmap", "clusters", "graph", "paths"}));
-    planCmd->add_option("--motion-validator", motion, "swept_sphere or discrete (default: the scene's)")
-        ->check(CLI::IsMember({"swept_sphere", "discrete"}));
+    planCmd
+        ->add_option("--motion-validator", motion,
+                     "swept_sphere, discrete or discrete_uninflated (default: the scene's)")
+        ->check(CLI::IsMember(ctopprm::scene::motionCheckNames));
     planCmd->add_option("--set", plan.overrides, "planner parameter NAME=VALUE (repeatable)");
 
     std::string checkPath;
@@ -88,8 +90,7 @@ int main(int argc, char **argv)
             plan.layers = {has("roadmap"), has("clusters"), has("graph"), has("paths")};
         }
         if (!motion.empty())
-            plan.motionCheck =
-                motion == "discrete" ? ctopprm::scene::MotionCheck::Discrete : ctopprm::scene::MotionCheck::SweptSphere;
+            plan.motionCheck = ctopprm::scene::parseMotionCheck(motion);
         return ctopprm::cli::runPlan(plan, std::cout);
     }
     catch (const ctopprm::scene::SceneError &e)

@@ -3,42 +3,69 @@
 #include <ompl/base/SpaceInformation.h>
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace ctopprm::scene
 {
     ResolutionMotionValidator::ResolutionMotionValidator(const ompl::base::SpaceInformationPtr &si,
                                                          std::shared_ptr<const CollisionWorld> world,
-                                                         double robotRadius, RobotPosition position, double resolution)
+                                                         double robotRadius, RobotPosition position, double resolution,
+                                                         Inflation inflation)
         : ompl::base::MotionValidator(si)
         , world_(std::move(world))
         , robotRadius_(robotRadius)
+        , interiorRadius_(inflation == Inflation::Exact ? std::hypot(robotRadius, 0.5 * resolution) : robotRadius)
         , position_(position)
         , resolution_(resolution)
-    {}
-
-    unsigned int ResolutionMotionValidator::steps(const ompl::base::State *s1, const ompl::base::State *s2) const
+        , inflation_(inflation)
     {
-        const double length = (position_(s2) - position_(s1)).norm();
-        return std::max(1u, static_cast<unsigned int>(std::ceil(length / resolution_)));
+        if (!(resolution > 0.0 && std::isfinite(resolution)))
+            throw std::invalid_argument("ResolutionMotionValidator: the resolution must be positive and finite, got " +
+                                        std::to_string(resolution));
+        if (!(robotRadius > 0.0 && std::isfinite(robotRadius)))
+            throw std::invalid_argument(
+                "ResolutionMotionValidator: the robot radius must be positive and finite, got " +
+                std::to_string(robotRadius));
     }
 
-    unsigned int ResolutionMotionValidator::firstBlockedStep(const ompl::base::State *s1, const ompl::base::State *s2,
-                                                             unsigned int n) const
+    std::vector<std::pair<double, double>> ResolutionMotionValidator::checkedSpheres(const ompl::base::State *s1,
+                                                                                     const ompl::base::State *s2) const
+    {
+        const double length = (position_(s2) - position_(s1)).norm();
+        const auto n = std::max(1.0, std::ceil(length / resolution_));
+        // A motion of no length is its end state, which needs no inflation.
+        const auto steps = length > 0.0 ? static_cast<unsigned int>(n) : 0u;
+        std::vector<std::pair<double, double>> spheres;
+        spheres.reserve(steps + 2);
+        spheres.emplace_back(0.0, robotRadius_);
+        if (inflation_ == Inflation::Exact)
+            for (unsigned int i = 0; i < steps; ++i)
+                spheres.emplace_back((i + 0.5) / n, interiorRadius_);
+        else
+            for (unsigned int i = 1; i < steps; ++i)
+                spheres.emplace_back(i / n, robotRadius_);
+        spheres.emplace_back(1.0, robotRadius_);
+        return spheres;
+    }
+
+    std::size_t ResolutionMotionValidator::firstBlocked(const ompl::base::State *s1, const ompl::base::State *s2,
+                                                        const std::vector<std::pair<double, double>> &spheres) const
     {
         if (!si_->satisfiesBounds(s1) || !si_->satisfiesBounds(s2))
             return 0;
         const Eigen::Vector3d a = position_(s1);
         const Eigen::Vector3d b = position_(s2);
-        for (unsigned int i = 0; i <= n; ++i)
-            if (!world_->sphereFree(a + (b - a) * (static_cast<double>(i) / n), robotRadius_))
+        for (std::size_t i = 0; i < spheres.size(); ++i)
+            if (!world_->sphereFree(a + (b - a) * spheres[i].first, spheres[i].second))
                 return i;
-        return n + 1;
+        return spheres.size();
     }
 
     bool ResolutionMotionValidator::checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const
     {
-        const unsigned int n = steps(s1, s2);
-        const bool ok = firstBlockedStep(s1, s2, n) > n;
+        const auto spheres = checkedSpheres(s1, s2);
+        const bool ok = firstBlocked(s1, s2, spheres) == spheres.size();
         ok ? ++valid_ : ++invalid_;
         return ok;
     }
@@ -46,15 +73,15 @@ namespace ctopprm::scene
     bool ResolutionMotionValidator::checkMotion(const ompl::base::State *s1, const ompl::base::State *s2,
                                                 std::pair<ompl::base::State *, double> &lastValid) const
     {
-        const unsigned int n = steps(s1, s2);
-        const unsigned int blocked = firstBlockedStep(s1, s2, n);
-        if (blocked > n)
+        const auto spheres = checkedSpheres(s1, s2);
+        const std::size_t blocked = firstBlocked(s1, s2, spheres);
+        if (blocked == spheres.size())
         {
             ++valid_;
             return true;
         }
         ++invalid_;
-        lastValid.second = blocked == 0 ? 0.0 : static_cast<double>(blocked - 1) / n;
+        lastValid.second = blocked == 0 ? 0.0 : spheres[blocked - 1].first;
         if (lastValid.first != nullptr)
             si_->getStateSpace()->interpolate(s1, s2, lastValid.second, lastValid.first);
         return false;

@@ -9,6 +9,19 @@ namespace ctopprm::scene
         return (p.array() >= min.array()).all() && (p.array() <= max.array()).all();
     }
 
+    const char *motionCheckName(MotionCheck check)
+    {
+        return motionCheckNames[static_cast<std::size_t>(check)];
+    }
+
+    std::optional<MotionCheck> parseMotionCheck(const std::string &name)
+    {
+        for (std::size_t i = 0; i < motionCheckNames.size(); ++i)
+            if (name == motionCheckNames[i])
+                return static_cast<MotionCheck>(i);
+        return std::nullopt;
+    }
+
     const Query &Scene::query(const std::string &queryName) const
     {
         std::string known;

@@ -260,12 +260,10 @@ namespace ctopprm::scene
             void parseMotionValidator(const Field &f)
             {
                 const auto s = f.string();
-                if (s == "swept_sphere")
-                    scene_.motionCheck = MotionCheck::SweptSphere;
-                else if (s == "discrete")
-                    scene_.motionCheck = MotionCheck::Discrete;
-                else
-                    f.fail("expected swept_sphere or discrete, got '" + s + "'");
+                const auto check = parseMotionCheck(s);
+                if (!check)
+                    f.fail("expected swept_sphere, discrete or discrete_uninflated, got '" + s + "'");
+                scene_.motionCheck = *check;
             }
 
             /// Adds the settings of \p f to \p settings, a later value of a name

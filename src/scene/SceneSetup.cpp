@@ -44,7 +44,9 @@ namespace ctopprm::scene
                 result.si, result.world, scene.robotRadius, result.position));
         else
             result.si->setMotionValidator(std::make_shared<ResolutionMotionValidator>(
-                result.si, result.world, scene.robotRadius, result.position, scene.resolution));
+                result.si, result.world, scene.robotRadius, result.position, scene.resolution,
+                motionCheck == MotionCheck::Discrete ? ResolutionMotionValidator::Inflation::Exact
+                                                     : ResolutionMotionValidator::Inflation::None));
         result.si->setup();
         return result;
     }

@@ -2,10 +2,14 @@
 #include <ctopprm/scene/SceneValidityChecker.h>
 #include <ctopprm/scene/SweptSphereMotionValidator.h>
 
+#include <ompl/base/ScopedState.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/util/RandomNumbers.h>
 
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 using namespace ctopprm::scene;
 namespace ob = ompl::base;
@@ -66,13 +70,14 @@ TEST(MotionValidators, SweptSphereRejectsASegmentThroughAThinWall)
     EXPECT_TRUE(exact.checkMotion(w.a, w.b));
 }
 
-TEST(MotionValidators, DiscreteCheckAtTheResolutionSteps)
+TEST(MotionValidators, UninflatedDiscreteCheckAtTheResolutionSteps)
 {
     World w;
+    constexpr auto none = ResolutionMotionValidator::Inflation::None;
     // 0.2 m steps from x = 0.5: 4.9, 5.1 - both clear of the wall by more than the radius.
-    EXPECT_TRUE(ResolutionMotionValidator(w.si, w.world, 0.05, w.position, 0.2).checkMotion(w.a, w.b));
+    EXPECT_TRUE(ResolutionMotionValidator(w.si, w.world, 0.05, w.position, 0.2, none).checkMotion(w.a, w.b));
     // 0.01 m steps land on it.
-    ResolutionMotionValidator fine(w.si, w.world, 0.05, w.position, 0.01);
+    ResolutionMotionValidator fine(w.si, w.world, 0.05, w.position, 0.01, none);
     std::pair<ob::State *, double> last{nullptr, 0.0};
     EXPECT_FALSE(fine.checkMotion(w.a, w.b, last));
     EXPECT_NEAR(last.second * 9.0 + 0.5, 4.94, 0.011);
@@ -83,5 +88,71 @@ TEST(MotionValidators, RejectMotionsLeavingTheBounds)
     World w;
     World::set(w.b, 0.5, 12.0);
     EXPECT_FALSE(SweptSphereMotionValidator(w.si, w.world, 0.05, w.position).checkMotion(w.a, w.b));
-    EXPECT_FALSE(ResolutionMotionValidator(w.si, w.world, 0.05, w.position, 0.1).checkMotion(w.a, w.b));
+    for (const auto inflation :
+         {ResolutionMotionValidator::Inflation::Exact, ResolutionMotionValidator::Inflation::None})
+        EXPECT_FALSE(ResolutionMotionValidator(w.si, w.world, 0.05, w.position, 0.1, inflation).checkMotion(w.a, w.b));
+}
+
+TEST(MotionValidators, InflatedDiscreteCheckAcceptsOnlyMotionsClearOfEveryObstacle)
+{
+    // Random short motions past a small sphere and a box corner, with a
+    // resolution as coarse as the robot: the capsule query is the truth.
+    auto space = std::make_shared<ob::RealVectorStateSpace>(2);
+    space->setBounds(0, 4);
+    auto si = std::make_shared<ob::SpaceInformation>(space);
+    const RobotPosition position{2, 1.0};
+    auto world =
+        std::make_shared<CollisionWorld>(std::vector<Obstacle>{Sphere{{1, 1, 1}, 0.05}, Box{{3, 3, 1}, {1, 1, 2}}});
+    const double radius = 0.2;
+    const double resolution = 0.2;
+    si->setStateValidityChecker(std::make_shared<SceneValidityChecker>(si, world, radius, position));
+    si->setup();
+    const SweptSphereMotionValidator exact(si, world, radius, position);
+    const ResolutionMotionValidator inflated(si, world, radius, position, resolution,
+                                             ResolutionMotionValidator::Inflation::Exact);
+    const ResolutionMotionValidator paper(si, world, radius, position, resolution,
+                                          ResolutionMotionValidator::Inflation::None);
+    ompl::RNG rng(7);
+    ob::ScopedState<> a(si), b(si);
+    int inflatedAccepts = 0, paperGrazes = 0;
+    for (int i = 0; i < 20000; ++i)
+    {
+        const double angle = rng.uniformReal(0, 2 * M_PI);
+        const double length = rng.uniformReal(0.05, 1.0);
+        a[0] = rng.uniformReal(0.3, 3.0);
+        a[1] = rng.uniformReal(0.3, 3.0);
+        b[0] = a[0] + length * std::cos(angle);
+        b[1] = a[1] + length * std::sin(angle);
+        if (!si->isValid(a.get()) || !si->isValid(b.get()))
+            continue;
+        const bool truth = exact.checkMotion(a.get(), b.get());
+        if (inflated.checkMotion(a.get(), b.get()))
+        {
+            ++inflatedAccepts;
+            EXPECT_TRUE(truth) << "(" << a[0] << ", " << a[1] << ") -> (" << b[0] << ", " << b[1] << ")";
+        }
+        paperGrazes += paper.checkMotion(a.get(), b.get()) && !truth;
+    }
+    // Both sides of the comparison happen: the inflated check accepts
+    // motions, and the paper's check accepts some that touch an obstacle.
+    EXPECT_GT(inflatedAccepts, 5000);
+    EXPECT_GT(paperGrazes, 10);
+}
+
+TEST(MotionValidators, InflatedDiscreteCheckAcceptsAMotionOfNoLengthAtAValidState)
+{
+    World w;
+    World::set(w.b, 4.93, 1.0); // 0.06 from the wall's face: valid, but within the inflated radius
+    ASSERT_TRUE(w.si->isValid(w.b));
+    const ResolutionMotionValidator inflated(w.si, w.world, 0.05, w.position, 0.2,
+                                             ResolutionMotionValidator::Inflation::Exact);
+    EXPECT_TRUE(inflated.checkMotion(w.b, w.b));
+}
+
+TEST(MotionValidators, DiscreteCheckRefusesANonPositiveResolution)
+{
+    World w;
+    EXPECT_THROW(
+        ResolutionMotionValidator(w.si, w.world, 0.05, w.position, 0.0, ResolutionMotionValidator::Inflation::Exact),
+        std::invalid_argument);
 }

@@ -138,7 +138,7 @@ TEST(SceneLoader, EachBadInputNamesFileLineKeyAndProblem)
          "scene.yaml:23: queries[0].settings.splice: setting splice: 2 is outside [0, 1]"},
         {replaced(valid, "space: 3d", "space: 4d"), "scene.yaml:2: space: expected planar or 3d, got '4d'"},
         {replaced(valid, "motion_validator: discrete", "motion_validator: exact"),
-         "motion_validator: expected swept_sphere or discrete"},
+         "motion_validator: expected swept_sphere, discrete or discrete_uninflated, got 'exact'"},
         {replaced(valid, "{name: G,", "{name: W,"), "gates[0].name: a gate named 'W' already exists"},
         {replaced(valid, "name: second", "name: across"), "queries[1].name: a query named 'across' already exists"},
         {replaced(valid, "size: [1, 1, 2]", "size: [1, 0, 2]"), "obstacles[1].size: every size must be positive"},

@@ -6,6 +6,7 @@
 #include <ctopprm/scene/SceneLoader.h>
 #include <ctopprm/scene/SceneSetup.h>
 
+#include "IndependentClearance.h"
 #include "pipeline/Deformation.h"
 
 #include <ompl/base/goals/GoalState.h>
@@ -14,6 +15,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <optional>
 #include <set>
 
 using namespace ctopprm;
@@ -33,9 +35,10 @@ namespace
         double kappaS{};
     };
 
-    Outcome plan(const scene::Scene &scene, const scene::Query &query, unsigned int seed, double kappaS = 0.0)
+    Outcome plan(const scene::Scene &scene, const scene::Query &query, unsigned int seed, double kappaS = 0.0,
+                 std::optional<scene::MotionCheck> motionCheck = std::nullopt)
     {
-        auto ss = scene::makeSimpleSetup(scene, query);
+        auto ss = scene::makeSimpleSetup(scene, query, motionCheck.value_or(scene.motionCheck));
         auto planner = std::make_shared<CTopPRM>(ss->getSpaceInformation());
         CTopPRMSettings settings;
         setKnownSettings(settings, query.settings);
@@ -66,6 +69,7 @@ namespace
         {
             const auto &p = out.paths[i];
             EXPECT_TRUE(p.check()) << scene.name << " path " << i;
+            EXPECT_GE(scene::testing::pathClearance(scene, p), scene.robotRadius - 1e-3) << scene.name << " path " << i;
             EXPECT_TRUE(position(p.getState(0)).isApprox(query.start));
             EXPECT_TRUE(position(p.getState(static_cast<unsigned int>(p.getStateCount() - 1))).isApprox(query.goal));
             EXPECT_LE(p.length(), out.kappaS * out.paths.front().length() + 1e-9);
@@ -95,6 +99,24 @@ TEST(ScenePlanning, EveryQueryGivesValidDistinctSortedPaths)
                     const std::set<std::string> labels(out.labels.begin(), out.labels.end());
                     EXPECT_EQ(labels.size(), out.labels.size()) << "two paths through the same windows";
                 }
+            }
+    }
+}
+
+TEST(ScenePlanning, DiscreteMotionCheckKeepsEveryPathARobotRadiusFromEveryObstacle)
+{
+    // The discrete validator checks every resolution metres; inflated, no
+    // path may come closer to an obstacle than the robot radius (1 mm slack
+    // for the oracle's sampling), as with the exact swept sphere.
+    for (const auto *name : {"windows-1-3-1", "windows-1s-3-1s", "poles", "building"})
+    {
+        const auto scene = scene::loadScene(scenePath(name));
+        for (const auto &query : scene.queries)
+            for (unsigned int seed = 1; seed <= 2; ++seed)
+            {
+                SCOPED_TRACE(std::string(name) + " " + query.name + " seed " + std::to_string(seed));
+                const auto out = plan(scene, query, seed, 0.0, scene::MotionCheck::Discrete);
+                expectUsableDistinctPaths(scene, query, out, scene.resolution);
             }
     }
 }

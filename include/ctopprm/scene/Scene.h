@@ -89,8 +89,23 @@ namespace ctopprm::scene
     enum class MotionCheck
     {
         SweptSphere, ///< exact: one capsule query per motion
-        Discrete     ///< states every `resolution` metres, as in the paper
+        /// spheres every `resolution` metres, inflated so that no motion it
+        /// accepts comes closer to an obstacle than the robot radius
+        Discrete,
+        /// the paper's check: spheres of the robot radius every `resolution`
+        /// metres; a motion can graze an obstacle by up to
+        /// r - sqrt(r^2 - resolution^2 / 4)
+        DiscreteUninflated
     };
+
+    /// The scene-file and command-line names of the motion checks, in enum order.
+    inline constexpr std::array<const char *, 3> motionCheckNames{"swept_sphere", "discrete", "discrete_uninflated"};
+
+    /// The name of \p check, as motionCheckNames spells it.
+    const char *motionCheckName(MotionCheck check);
+
+    /// The check named \p name, or nothing when no check has that name.
+    std::optional<MotionCheck> parseMotionCheck(const std::string &name);
 
     struct Scene
     {
