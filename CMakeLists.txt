@@ -97,11 +97,16 @@ if(CTOPPRM_BUILD_CLI)
     src/cli/PlanCommand.cpp
     src/cli/CheckCommand.cpp
     src/cli/SvgWriter.cpp
+    src/cli/HtmlWriter.cpp
+    src/cli/RoadmapOverlay.cpp
     src/cli/JsonWriter.cpp
     src/cli/AtomicFile.cpp)
   target_include_directories(ctopprm_cli_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_link_libraries(ctopprm_cli_core PUBLIC ctopprm_scene nlohmann_json::nlohmann_json CLI11::CLI11)
   target_compile_options(ctopprm_cli_core PRIVATE ${warnings})
+  # three.js for the --html page, inlined from Debian's libjs-three at run time.
+  set(CTOPPRM_THREE_JS_DIR /usr/share/javascript/three CACHE PATH "folder of three.min.js (Debian's libjs-three)")
+  target_compile_definitions(ctopprm_cli_core PRIVATE CTOPPRM_THREE_JS_DIR="${CTOPPRM_THREE_JS_DIR}")
   add_executable(ctopprm_cli src/cli/main.cpp)
   target_link_libraries(ctopprm_cli PRIVATE ctopprm_cli_core)
   set_target_properties(ctopprm_cli PROPERTIES OUTPUT_NAME ctopprm)

@@ -11,6 +11,7 @@ packages=(
   libyaml-cpp-dev nlohmann-json3-dev libassimp-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   librsvg2-bin ompl-demos sqlite3 python3-matplotlib
+  libjs-three chromium libpng-dev
 )
 missing=()
 for p in "${packages[@]}"; do

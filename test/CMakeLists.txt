@@ -51,6 +51,19 @@ if(CTOPPRM_BUILD_CLI)
   target_link_libraries(ctopprm_cli_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
   add_dependencies(ctopprm_cli_tests ctopprm_cli)
   gtest_discover_tests(ctopprm_cli_tests DISCOVERY_TIMEOUT 60)
+
+  # The --html page in headless Chromium (skipped where it is not installed).
+  find_package(PNG REQUIRED)
+  find_program(CTOPPRM_CHROMIUM chromium)
+  if(NOT CTOPPRM_CHROMIUM)
+    set(CTOPPRM_CHROMIUM "")
+  endif()
+  add_executable(ctopprm_html_tests cli/HtmlViewTest.cpp)
+  target_compile_definitions(ctopprm_html_tests PRIVATE CTOPPRM_CLI="$<TARGET_FILE:ctopprm_cli>"
+    CTOPPRM_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes" CTOPPRM_CHROMIUM="${CTOPPRM_CHROMIUM}")
+  target_link_libraries(ctopprm_html_tests PRIVATE nlohmann_json::nlohmann_json PNG::PNG GTest::gtest_main)
+  add_dependencies(ctopprm_html_tests ctopprm_cli)
+  gtest_discover_tests(ctopprm_html_tests DISCOVERY_TIMEOUT 60)
 endif()
 
 # find_package(ctopprm) from an installed copy (not with sanitizers: the

@@ -1,10 +1,11 @@
 #include "cli/PlanCommand.h"
 
 #include "cli/AtomicFile.h"
+#include "cli/HtmlWriter.h"
 #include "cli/JsonWriter.h"
+#include "cli/RoadmapOverlay.h"
 #include "cli/SvgWriter.h"
 
-#include <ctopprm/PlannerDataProperties.h>
 #include <ctopprm/PlannerRegistry.h>
 #include <ctopprm/scene/GateLabeller.h>
 #include <ctopprm/scene/SceneLoader.h>
@@ -14,6 +15,7 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include <iomanip>
+#include <optional>
 #include <stdexcept>
 
 namespace ctopprm::cli
@@ -67,32 +69,6 @@ namespace ctopprm::cli
             }
             return p;
         }
-
-        SvgOverlay roadmapOverlay(const ompl::base::PlannerData &data, const scene::RobotPosition &position)
-        {
-            SvgOverlay overlay;
-            // Only CTopPRM's tags are clusters; a guard or blocked flag is no colour.
-            const auto tag = data.properties.find(property::vertexTag);
-            const bool clusters = tag != data.properties.end() && tag->second == property::vertexTagCluster;
-            for (unsigned int i = 0; i < data.numVertices(); ++i)
-            {
-                const auto &v = data.getVertex(i);
-                overlay.vertices.push_back({position(v.getState()), clusters ? v.getTag() : -1});
-            }
-            for (unsigned int i = 0; i < data.numVertices(); ++i)
-            {
-                std::vector<unsigned int> out;
-                data.getEdges(i, out);
-                for (unsigned int j : out)
-                    if (i < j || !data.edgeExists(j, i))
-                        overlay.edges.emplace_back(i, j);
-            }
-            overlay.centroids = parseIndexList(data.properties, property::centroidVertices);
-            const auto clusterEdges = parseIndexList(data.properties, property::clusterGraphEdges);
-            for (std::size_t i = 0; i + 1 < clusterEdges.size(); i += 2)
-                overlay.clusterEdges.emplace_back(clusterEdges[i], clusterEdges[i + 1]);
-            return overlay;
-        }
     } // namespace
 
     int runPlan(const PlanOptions &options, std::ostream &out)
@@ -104,6 +80,8 @@ namespace ctopprm::cli
         if (options.query && options.query->empty())
             throw std::invalid_argument("--query: must not be empty");
         const scene::Scene scene = scene::loadScene(options.scenePath);
+        // Read before planning: a missing three.js is bad input, found at once.
+        const std::optional<ThreeJs> three = options.htmlPath.empty() ? std::nullopt : std::optional(loadThreeJs());
         const scene::Query &query = options.query ? scene.query(*options.query) : scene.defaultQuery();
         // The first RNG of the process takes this seed; CTopPRM also gets it as its own.
         ompl::RNG::setSeed(options.seed);
@@ -141,11 +119,12 @@ namespace ctopprm::cli
         std::vector<std::pair<std::string, std::string>> outputs;
         if (!options.jsonPath.empty())
             outputs.emplace_back(options.jsonPath, planResultJson(scene, query, options, result));
+        const bool needOverlay = three || (!options.svgPath.empty() && options.layers.needPlannerData());
+        const RoadmapOverlay overlay = needOverlay ? roadmapOverlay(data, position) : RoadmapOverlay{};
         if (!options.svgPath.empty())
-        {
-            const SvgOverlay overlay = options.layers.needPlannerData() ? roadmapOverlay(data, position) : SvgOverlay{};
             outputs.emplace_back(options.svgPath, renderSvg(scene, query, result.paths, overlay, options.layers));
-        }
+        if (three)
+            outputs.emplace_back(options.htmlPath, renderHtml(scene, query, result.paths, overlay, *three));
         writeFilesAtomically(outputs);
         return result.solved ? 0 : 1;
     }

@@ -33,6 +33,7 @@ namespace ctopprm::cli
         double timeLimit{10.0}; ///< seconds
         std::string jsonPath;   ///< empty: none
         std::string svgPath;    ///< empty: none
+        std::string htmlPath;   ///< empty: none
         SvgLayers layers;
         std::optional<scene::MotionCheck> motionCheck; ///< empty: the scene's
         std::vector<std::string> overrides;            ///< "name=value" planner parameters

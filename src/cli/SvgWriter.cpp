@@ -1,5 +1,7 @@
 #include "cli/SvgWriter.h"
 
+#include "cli/Palette.h"
+
 #include <ctopprm/scene/GateLabeller.h>
 
 #include <algorithm>
@@ -15,14 +17,6 @@ namespace ctopprm::cli
         constexpr double margin = 30.0;
         constexpr double panelWidth = 760.0;
         constexpr double legendWidth = 280.0;
-
-        const char *const palette[] = {"#d62728", "#1f77b4", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b",
-                                       "#e377c2", "#17becf", "#bcbd22", "#7f7f7f", "#393b79", "#637939"};
-
-        const char *colour(std::size_t i)
-        {
-            return palette[i % (sizeof(palette) / sizeof(palette[0]))];
-        }
 
         std::string grey(double fraction)
         {
@@ -243,7 +237,7 @@ namespace ctopprm::cli
     } // namespace
 
     std::string renderSvg(const scene::Scene &scene, const scene::Query &query, const std::vector<PlannedPath> &paths,
-                          const SvgOverlay &overlay, const SvgLayers &layers)
+                          const RoadmapOverlay &overlay, const SvgLayers &layers)
     {
         const auto &b = scene.bounds;
         const double scale = panelWidth / b.size().x();
@@ -288,7 +282,7 @@ namespace ctopprm::cli
                 for (const auto &v : overlay.vertices)
                 {
                     const auto fill =
-                        layers.clusters && v.cluster >= 0 ? colour(static_cast<std::size_t>(v.cluster)) : "#888";
+                        layers.clusters && v.cluster >= 0 ? paletteColour(static_cast<std::size_t>(v.cluster)) : "#888";
                     d.circle(view.map(v.point), 1.8, std::string("fill=\"") + fill + "\"");
                 }
             if (layers.clusterGraph)
@@ -301,11 +295,11 @@ namespace ctopprm::cli
             if (layers.clusters || layers.clusterGraph)
                 for (std::size_t c = 0; c < overlay.centroids.size(); ++c)
                     d.circle(view.map(overlay.vertices[overlay.centroids[c]].point), 5.0,
-                             std::string("fill=\"") + colour(c) + "\" stroke=\"black\" stroke-width=\"1.5\"");
+                             std::string("fill=\"") + paletteColour(c) + "\" stroke=\"black\" stroke-width=\"1.5\"");
             if (layers.paths)
                 for (std::size_t p = paths.size(); p-- > 0;)
                     d.polyline(view, paths[p].points,
-                               std::string("stroke=\"") + colour(p) +
+                               std::string("stroke=\"") + paletteColour(p) +
                                    "\" stroke-width=\"2.6\" stroke-linejoin=\"round\" stroke-opacity=\"0.9\"");
             d.circle(view.map(query.start), 6.0, "fill=\"#2ca02c\" stroke=\"black\"");
             d.circle(view.map(query.goal), 6.0, "fill=\"#d62728\" stroke=\"black\"");
@@ -316,8 +310,8 @@ namespace ctopprm::cli
         ly += 20.0;
         for (std::size_t p = 0; p < paths.size(); ++p, ly += 18.0)
         {
-            svg << "<rect x=\"" << lx << "\" y=\"" << ly - 9 << "\" width=\"18\" height=\"4\" fill=\"" << colour(p)
-                << "\"/>\n";
+            svg << "<rect x=\"" << lx << "\" y=\"" << ly - 9 << "\" width=\"18\" height=\"4\" fill=\""
+                << paletteColour(p) << "\"/>\n";
             char caption[64];
             std::snprintf(caption, sizeof(caption), "%zu: %.2f m, ", p + 1, paths[p].length);
             d.text({lx + 24, ly - 4}, caption + scene::labelText(paths[p].label),

@@ -41,6 +41,8 @@ int main(int argc, char **argv)
     planCmd->add_option("-t,--time-limit", plan.timeLimit, "time limit in seconds")->capture_default_str();
     planCmd->add_option("--json", plan.jsonPath, "write the paths and timings as JSON to this file");
     planCmd->add_option("--svg", plan.svgPath, "draw the scene and the paths as SVG to this file");
+    planCmd->add_option("--html", plan.htmlPath,
+                        "write an interactive 3D page of the scene, the paths, the roadmap and its clusters");
     bool drawClusters = false;
     planCmd->add_flag("--draw-clusters", drawClusters,
                       "draw the roadmap, its clusters and the cluster graph under the paths");

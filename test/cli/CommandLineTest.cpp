@@ -1,34 +1,21 @@
 // The ctopprm command line, run as a user runs it.
 
+#include "RunCommand.h"
+
 #include <nlohmann/json.hpp>
 
 #include <gtest/gtest.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <sys/wait.h>
 
 namespace fs = std::filesystem;
 
 namespace
 {
-    struct Outcome
-    {
-        int status;
-        std::string out;
-        std::string err;
-    };
-
-    std::string slurp(const fs::path &p)
-    {
-        std::ifstream in(p, std::ios::binary);
-        std::ostringstream s;
-        s << in.rdbuf();
-        return s.str();
-    }
+    using ctopprm::testing::Outcome;
+    using ctopprm::testing::slurp;
 
     class CommandLine : public ::testing::Test
     {
@@ -44,16 +31,7 @@ namespace
 
         Outcome run(const std::string &arguments) const
         {
-            const auto errFile = dir_ / "stderr.txt";
-            const std::string command =
-                std::string(CTOPPRM_CLI) + " " + arguments + " 2>" + errFile.string() + " </dev/null";
-            FILE *pipe = popen(command.c_str(), "r");
-            std::string out;
-            std::array<char, 4096> buffer{};
-            while (std::size_t n = fread(buffer.data(), 1, buffer.size(), pipe))
-                out.append(buffer.data(), n);
-            const int status = pclose(pipe);
-            return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out, slurp(errFile)};
+            return ctopprm::testing::runCommand(std::string(CTOPPRM_CLI) + " " + arguments, dir_ / "stderr.txt");
         }
 
         fs::path write(const std::string &name, const std::string &text) const
@@ -157,6 +135,13 @@ TEST_F(CommandLine, WritesEveryOutputOrNone)
     EXPECT_EQ(slurp(json), "old") << "the JSON was replaced although the SVG could not be written";
     for (const auto &entry : fs::directory_iterator(dir_))
         EXPECT_NE(entry.path().filename().string().rfind(".kept.json.", 0), 0u) << "temporary left: " << entry.path();
+
+    const auto html = run("plan " + (dir_ / "tiny.yaml").string() + " --json " + json.string() +
+                          " --html /nonexistent-folder/x.html");
+    EXPECT_EQ(html.status, 2);
+    EXPECT_NE(html.err.find("/nonexistent-folder/x.html: cannot write"), std::string::npos) << html.err;
+    EXPECT_EQ(std::count(html.err.begin(), html.err.end(), '\n'), 1) << html.err;
+    EXPECT_EQ(slurp(json), "old") << "the JSON was replaced although the page could not be written";
 }
 
 TEST_F(CommandLine, BadInputGetsOneLineExitTwoAndNoOutputFile)
