@@ -332,7 +332,7 @@ window.ctopprmErrors = [];
     const label = add('label', '', switches);
     const box = document.createElement('input');
     box.type = 'checkbox';
-    box.checked = !!initiallyOn[name];
+    box.checked = !!initiallyOn[name] || window.location.hash.indexOf('all-layers') >= 0;
     layers[name].visible = box.checked;
     box.addEventListener('change', function () { layers[name].visible = box.checked; render(); });
     label.appendChild(box);
@@ -362,7 +362,8 @@ window.ctopprmErrors = [];
     renderer.setSize(window.innerWidth, window.innerHeight);
     render();
   });
-  // #picture-only hides the panel; #view=top (front, side) starts in that view.
+  // #picture-only hides the panel, #all-layers switches every layer on,
+  // #view=top (front, side) starts in that view.
   const hash = window.location.hash;
   if (hash.indexOf('picture-only') >= 0) panel.style.display = 'none';
   const start = /view=(\w+)/.exec(hash);

@@ -111,7 +111,8 @@ TEST_P(HtmlView, PageLoadsWithoutErrorsAndShowsEveryPathInItsColour)
     for (const char *reference : {"<script src", "<link", "<img", "<iframe"})
         EXPECT_EQ(html.find(reference), std::string::npos) << "the page refers to a file: " << reference;
 
-    const auto dom = browser("--dump-dom", "file://" + page.string());
+    // Every layer drawn once: the roadmap, clusters and cluster graph too.
+    const auto dom = browser("--dump-dom", "file://" + page.string() + "#all-layers");
     ASSERT_EQ(dom.status, 0) << dom.err;
     EXPECT_NE(dom.out.find("data-status=\"ready\""), std::string::npos) << "the page did not finish drawing";
     const auto errors = dom.out.find("data-errors");
