@@ -11,7 +11,7 @@ add_executable(ctopprm_paper_tables PaperTables.cpp)
 target_compile_definitions(ctopprm_paper_tables PRIVATE
   CTOPPRM_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
   CTOPPRM_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/plot_figures.py" CTOPPRM_PYTHON="${CTOPPRM_PYTHON}")
-target_link_libraries(ctopprm_paper_tables PRIVATE ctopprm_scene nlohmann_json::nlohmann_json CLI11::CLI11)
+target_link_libraries(ctopprm_paper_tables PRIVATE ctopprm_cli_core)
 
 add_executable(ctopprm_ompl_benchmark OmplBenchmark.cpp)
 target_compile_definitions(ctopprm_ompl_benchmark PRIVATE CTOPPRM_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")

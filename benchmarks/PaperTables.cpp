@@ -3,6 +3,10 @@
 // its figures on windows 1-3-1. See docs/benchmarks.md.
 
 #include "PaperNumbers.h"
+#include "cli/AtomicFile.h"
+#include "cli/HtmlWriter.h"
+#include "cli/PlanCommand.h"
+#include "cli/RoadmapOverlay.h"
 
 #include <ctopprm/MultiPathPlanner.h>
 #include <ctopprm/PlannerRegistry.h>
@@ -53,6 +57,8 @@ namespace
         /// Settings given to every planner that has them, after the scenes' own.
         NamedSettings overrides;
         bool plots{true};
+        /// The runs drawn as 3D pages, "QUERY:PLANNER:SEED" (every validator).
+        std::vector<std::string> htmlRuns;
     };
 
     struct Experiment
@@ -132,13 +138,24 @@ namespace
             }
         }
         const scene::RobotPosition position = e.scene.robotPosition();
+        std::vector<cli::PlannedPath> planned;
         if (status == ompl::base::PlannerStatus::EXACT_SOLUTION)
             for (const auto &s : ss->getProblemDefinition()->getSolutions())
             {
-                const auto &path = *s.path_->as<ompl::geometric::PathGeometric>();
-                run.paths.emplace_back(path.length(),
-                                       scene::labelText(scene::gateLabel(path, position, e.scene.gates)));
+                planned.push_back(cli::plannedPath(*s.path_->as<ompl::geometric::PathGeometric>(), e.scene, position));
+                run.paths.emplace_back(planned.back().length, scene::labelText(planned.back().label));
             }
+        const auto drawn = query.name + ":" + plannerName + ":" + std::to_string(seed);
+        if (std::find(options.htmlRuns.begin(), options.htmlRuns.end(), drawn) != options.htmlRuns.end())
+        {
+            ompl::base::PlannerData data(ss->getSpaceInformation());
+            planner->getPlannerData(data);
+            const auto file = fs::path(options.out) / (e.scene.name + "-" + query.name + "-" + plannerName + "-" +
+                                                       validator + "-" + std::to_string(seed) + ".html");
+            cli::writeFilesAtomically(
+                {{file.string(),
+                  cli::renderHtml(e.scene, query, planned, cli::roadmapOverlay(data, position), cli::loadThreeJs())}});
+        }
         return run;
     }
 
@@ -418,6 +435,8 @@ int main(int argc, char **argv)
     app.add_option("--set", overrides, "NAME=VALUE: a setting for every planner that has it (repeatable)");
     bool noPlots = false;
     app.add_flag("--no-plots", noPlots, "skip the PNG figures");
+    app.add_option("--html", options.htmlRuns,
+                   "QUERY:PLANNER:SEED: also write that run's interactive 3D page to the output folder (repeatable)");
     CLI11_PARSE(app, argc, argv);
     options.plots = !noPlots;
     for (const auto &item : overrides)

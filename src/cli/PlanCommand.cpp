@@ -50,26 +50,26 @@ namespace ctopprm::cli
                 throw std::invalid_argument(std::string("--set: ") + e.what());
             }
         }
-
-        PlannedPath describe(const ompl::geometric::PathGeometric &path, const scene::Scene &scene,
-                             const scene::RobotPosition &position)
-        {
-            PlannedPath p;
-            p.length = path.length();
-            p.label = scene::gateLabel(path, position, scene.gates);
-            const unsigned int dim = scene.dimension();
-            for (std::size_t i = 0; i < path.getStateCount(); ++i)
-            {
-                const auto *s = path.getState(static_cast<unsigned int>(i));
-                p.points.push_back(position(s));
-                std::vector<double> values;
-                path.getSpaceInformation()->getStateSpace()->copyToReals(values, s);
-                values.resize(dim);
-                p.states.push_back(std::move(values));
-            }
-            return p;
-        }
     } // namespace
+
+    PlannedPath plannedPath(const ompl::geometric::PathGeometric &path, const scene::Scene &scene,
+                            const scene::RobotPosition &position)
+    {
+        PlannedPath p;
+        p.length = path.length();
+        p.label = scene::gateLabel(path, position, scene.gates);
+        const unsigned int dim = scene.dimension();
+        for (std::size_t i = 0; i < path.getStateCount(); ++i)
+        {
+            const auto *s = path.getState(static_cast<unsigned int>(i));
+            p.points.push_back(position(s));
+            std::vector<double> values;
+            path.getSpaceInformation()->getStateSpace()->copyToReals(values, s);
+            values.resize(dim);
+            p.states.push_back(std::move(values));
+        }
+        return p;
+    }
 
     int runPlan(const PlanOptions &options, std::ostream &out)
     {
@@ -101,7 +101,7 @@ namespace ctopprm::cli
         if (result.solved)
             for (const auto &solution : setup->getProblemDefinition()->getSolutions())
                 if (!solution.approximate_)
-                    result.paths.push_back(describe(
+                    result.paths.push_back(plannedPath(
                         *std::static_pointer_cast<ompl::geometric::PathGeometric>(solution.path_), scene, position));
         ompl::base::PlannerData data(setup->getSpaceInformation());
         planner->getPlannerData(data);

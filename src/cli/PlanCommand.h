@@ -2,6 +2,8 @@
 
 #include <ctopprm/scene/Scene.h>
 
+#include <ompl/geometric/PathGeometric.h>
+
 #include <optional>
 #include <ostream>
 #include <string>
@@ -57,6 +59,10 @@ namespace ctopprm::cli
         std::vector<PlannedPath> paths;
         std::vector<std::pair<std::string, std::string>> properties; ///< the planner's own figures
     };
+
+    /// \p path as the command line reports it: length, gate label, states and the robot's centres.
+    PlannedPath plannedPath(const ompl::geometric::PathGeometric &path, const scene::Scene &scene,
+                            const scene::RobotPosition &position);
 
     /// Plans, prints a report to \p out, writes the requested files. Returns
     /// 0 when a path was found, 1 when none was. Throws scene::SceneError or
