@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -18,6 +19,35 @@ namespace ctopprm::scene
 {
     namespace
     {
+        /// True when \p text is well-formed UTF-8 (no overlong forms, surrogates or values above U+10FFFF).
+        bool validUtf8(const std::string &text)
+        {
+            for (std::size_t i = 0; i < text.size();)
+            {
+                const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
+                const unsigned char c = byte(i);
+                const std::size_t length = c < 0x80           ? 1
+                                           : (c >> 5) == 0x6  ? 2
+                                           : (c >> 4) == 0xe  ? 3
+                                           : (c >> 3) == 0x1e ? 4
+                                                              : 0;
+                if (length == 0 || i + length > text.size())
+                    return false;
+                std::uint32_t code = length == 1 ? c : c & (0x7f >> length);
+                for (std::size_t k = 1; k < length; ++k)
+                {
+                    if ((byte(i + k) & 0xc0) != 0x80)
+                        return false;
+                    code = (code << 6) | (byte(i + k) & 0x3f);
+                }
+                const std::uint32_t shortest[] = {0, 0, 0x80, 0x800, 0x10000};
+                if (code < shortest[length] || code > 0x10ffff || (code >= 0xd800 && code <= 0xdfff))
+                    return false;
+                i += length;
+            }
+            return true;
+        }
+
         constexpr double degree = M_PI / 180.0;
 
         /// A YAML node with the key path that led to it, so every error names
@@ -92,6 +122,9 @@ namespace ctopprm::scene
             {
                 if (!node_.IsScalar())
                     fail("expected a single value");
+                // Names end up in JSON, SVG and HTML, which all need UTF-8.
+                if (!validUtf8(node_.Scalar()))
+                    fail("is not valid UTF-8");
                 return node_.Scalar();
             }
 
@@ -209,6 +242,8 @@ namespace ctopprm::scene
                                "motion_validator", "obstacles", "gates", "queries", "settings", "classes"});
                 scene_.file = file_;
                 scene_.name = top["name"].string();
+                if (top.has("description"))
+                    top["description"].text();
                 const auto space = top["space"];
                 const auto spaceName = space.string();
                 if (spaceName != "planar" && spaceName != "3d")
@@ -222,6 +257,7 @@ namespace ctopprm::scene
                 scene_.robotRadius = top["robot_radius"].nonNegative();
                 if (top.has("resolution"))
                     scene_.resolution = top["resolution"].positive();
+                checkScale(top);
                 if (top.has("motion_validator"))
                     parseMotionValidator(top["motion_validator"]);
                 if (top.has("settings"))
@@ -255,6 +291,21 @@ namespace ctopprm::scene
                 if (scene_.planar &&
                     !(scene_.planeHeight >= scene_.bounds.min.z() && scene_.planeHeight <= scene_.bounds.max.z()))
                     f.fail("the plane height is outside the bounds' z range");
+            }
+
+            /// The planners work in steps of the resolution across the bounds:
+            /// more than 10^6 of them along the diagonal is refused here, where
+            /// the file and key can be named, rather than by OMPL or a planner.
+            void checkScale(const Field &top) const
+            {
+                const double diagonal = scene_.bounds.size().norm();
+                const Field where = top.has("resolution") ? top["resolution"] : top["bounds"];
+                if (!std::isfinite(diagonal))
+                    top["bounds"].fail("the bounds' diagonal is not a finite number of metres");
+                if (diagonal / scene_.resolution > 1e6)
+                    where.fail("the bounds' diagonal (" + formatNumber(diagonal) +
+                               " m) is more than 10^6 times the resolution (" + formatNumber(scene_.resolution) +
+                               " m)");
             }
 
             void parseMotionValidator(const Field &f)

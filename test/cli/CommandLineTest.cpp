@@ -193,6 +193,12 @@ TEST_F(CommandLine, BadInputGetsOneLineExitTwoAndNoOutputFile)
          "obstacles[1].file: vertex 2 of the mesh is not finite after scale, rotation and translation"},
         {"plan " + variant("file: block.obj}", "file: block.obj, scale: 1e308}"),
          "obstacles[1].file: vertex 1 of the mesh is not finite"},
+        {"plan " + variant("max: [10, 6, 2]", "max: [1e308, 6, 2]"),
+         "bounds: the bounds' diagonal is not a finite number of metres"},
+        {"plan " + variant("name: tiny", "name: t\xff"
+                                         "ny"),
+         "name: is not valid UTF-8"},
+        {"plan " + variant("name: tiny", "name: tiny\ndescription: {a: 1}"), "description: expected a single value"},
         {"plan " + (dir_ / "none.yaml").string(), "none.yaml: no such scene file"},
         {"plan " + good + " --motion-validator sloppy", "motion-validator"},
         {"plan", "scene is required"},

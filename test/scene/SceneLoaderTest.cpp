@@ -144,6 +144,17 @@ TEST(SceneLoader, EachBadInputNamesFileLineKeyAndProblem)
         {replaced(valid, "size: [1, 1, 2]", "size: [1, 0, 2]"), "obstacles[1].size: every size must be positive"},
         {replaced(valid, "bounds: {min: [0, 0, 0], max: [10, 10, 5]}", "bounds: 7"),
          "scene.yaml:3: bounds: expected a map"},
+        {replaced(valid, "max: [10, 10, 5]", "max: [1e308, 10, 5]"),
+         "scene.yaml:3: bounds: the bounds' diagonal is not a finite number of metres"},
+        {replaced(valid, "max: [10, 10, 5]", "max: [1e5, 10, 5]"),
+         "scene.yaml:5: resolution: the bounds' diagonal (100000.000625 m) is more than 10^6 times the resolution "
+         "(0.05 m)"},
+        {replaced(valid, "name: tiny",
+                  "name: t\xff"
+                  "ny"),
+         "scene.yaml:1: name: is not valid UTF-8"},
+        {replaced(valid, "name: tiny", "name: tiny\ndescription: {a: 1}"),
+         "scene.yaml:2: description: expected a single value"},
     };
     for (const auto &c : cases)
     {
