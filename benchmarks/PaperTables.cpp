@@ -179,6 +179,12 @@ namespace
                               {"clustering", r.stats[Statistic::clusteringMs]},
                               {"path_search", r.stats[Statistic::pathSearchMs]},
                               {"filtering", r.stats[Statistic::filteringMs]}};
+        if (r.multiPath)
+            for (const auto &[name, stage] :
+                 {std::pair{"roadmap", roadmapStage}, std::pair{"clustering", clusteringStage},
+                  std::pair{"path_search", pathSearchStage}, std::pair{"filtering", filteringStage}})
+                j["stages_checks"][name] = {{"states", r.stats[stage.stateChecks]},
+                                            {"motions", r.stats[stage.motionChecks]}};
         return j;
     }
 

@@ -4,6 +4,7 @@
 #include "clustering/CentroidSelection.h"
 #include "clustering/ClusterGraph.h"
 #include "clustering/ConnectionPaths.h"
+#include "pipeline/CheckCounts.h"
 #include "pipeline/Deformation.h"
 #include "pipeline/PathFiltering.h"
 #include "pipeline/PathGraph.h"
@@ -123,22 +124,36 @@ namespace
         return state.range(0) == 0 ? "windows-1-3-1" : "building";
     }
 
+    /// Reports the state and motion checks per iteration made since \p before.
+    void reportChecks(benchmark::State &state, const CheckCounts &before)
+    {
+        const CheckCounts &now = threadCheckCounts();
+        state.counters["state checks"] =
+            benchmark::Counter(static_cast<double>(now.states - before.states), benchmark::Counter::kAvgIterations);
+        state.counters["motion checks"] =
+            benchmark::Counter(static_cast<double>(now.motions - before.motions), benchmark::Counter::kAvgIterations);
+    }
+
     void Roadmap_(benchmark::State &state)
     {
         auto &s = stages(sceneName(state));
         unsigned int seed = 1;
+        const CheckCounts before = threadCheckCounts();
         for (auto _ : state)
             benchmark::DoNotOptimize(s.build(seed++));
+        reportChecks(state, before);
     }
 
     void Clustering_(benchmark::State &state)
     {
         auto &s = stages(sceneName(state));
+        const CheckCounts before = threadCheckCounts();
         for (auto _ : state)
         {
             ConnectionPaths fresh(*s.roadmap, s.resolution, s.statistics);
             benchmark::DoNotOptimize(refineClusters(*s.roadmap, fresh, refinementSettings(s.settings), never));
         }
+        reportChecks(state, before);
     }
 
     void UVDCheck(benchmark::State &state)
@@ -153,23 +168,29 @@ namespace
         const bool same = state.range(1) == 1;
         const auto &a = s.distinct[0];
         const auto &b = same ? s.distinct[0] : s.distinct[1];
+        const CheckCounts before = threadCheckCounts();
         for (auto _ : state)
             benchmark::DoNotOptimize(uvdDeformable(a, b, s.resolution, never));
+        reportChecks(state, before);
     }
 
     void PathSearch_(benchmark::State &state)
     {
         auto &s = stages(sceneName(state));
+        const CheckCounts before = threadCheckCounts();
         for (auto _ : state)
             benchmark::DoNotOptimize(s.search());
+        reportChecks(state, before);
     }
 
     void Filtering(benchmark::State &state)
     {
         auto &s = stages(sceneName(state));
+        const CheckCounts before = threadCheckCounts();
         for (auto _ : state)
             benchmark::DoNotOptimize(filterPaths(s.raw, s.filterSettings(), never, s.statistics));
         state.counters["raw paths"] = static_cast<double>(s.raw.size());
+        reportChecks(state, before);
     }
 
     void StateCheck(benchmark::State &state)

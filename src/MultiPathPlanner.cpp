@@ -215,7 +215,7 @@ namespace ctopprm
 
         bool connected = false;
         {
-            StageTimer timer(statistics_, Statistic::roadmapMs);
+            StageTimer timer(statistics_, roadmapStage);
             connected = buildRoadmap(context);
         }
         if (!connected)
@@ -225,12 +225,12 @@ namespace ctopprm
             return ompl::base::PlannerStatus::TIMEOUT;
         }
         {
-            StageTimer timer(statistics_, Statistic::clusteringMs);
+            StageTimer timer(statistics_, clusteringStage);
             prepareSearch(context);
         }
         std::vector<ompl::geometric::PathGeometric> raw;
         {
-            StageTimer timer(statistics_, Statistic::pathSearchMs);
+            StageTimer timer(statistics_, pathSearchStage);
             raw = findRawPaths(context);
         }
         if (observer_)
@@ -251,7 +251,7 @@ namespace ctopprm
                                         std::optional<ompl::geometric::PathGeometric> fallback, double uvdResolution,
                                         const ompl::base::PlannerTerminationCondition &ptc)
     {
-        StageTimer timer(statistics_, Statistic::filteringMs);
+        StageTimer timer(statistics_, filteringStage);
         statistics_.set(Statistic::rawPaths, static_cast<double>(raw.size()));
         FilterSettings filter;
         filter.kappaS = sharedSettings().kappaS;

@@ -4,10 +4,14 @@
 
 #include "TestWorlds.h"
 
+#include <ompl/base/MotionValidator.h>
 #include <ompl/util/Exception.h>
 #include <ompl/util/Time.h>
 
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
 
 using namespace ctopprm;
 namespace ob = ompl::base;
@@ -132,6 +136,77 @@ TEST(MultiPathPlanner, RefusesAUvdResolutionThatWouldNotFitInMemory)
     }
 }
 
+namespace
+{
+    /// A motion check that asks the world directly (every 0.01 m), not
+    /// through the space information's validity checker, so that the
+    /// checker's calls are only those the planner makes itself.
+    class DirectMotionValidator : public ob::MotionValidator
+    {
+    public:
+        DirectMotionValidator(const ob::SpaceInformationPtr &si, std::function<bool(const ob::State *)> free)
+            : ob::MotionValidator(si), free_(std::move(free))
+        {}
+        bool checkMotion(const ob::State *a, const ob::State *b) const override
+        {
+            ob::State *between = si_->allocState();
+            const auto steps = static_cast<int>(std::ceil(si_->distance(a, b) / 0.01));
+            bool ok = true;
+            for (int i = 0; i <= steps && ok; ++i)
+            {
+                si_->getStateSpace()->interpolate(a, b, steps == 0 ? 0.0 : static_cast<double>(i) / steps, between);
+                ok = free_(between);
+            }
+            si_->freeState(between);
+            ok ? ++valid_ : ++invalid_;
+            return ok;
+        }
+        bool checkMotion(const ob::State *, const ob::State *, std::pair<ob::State *, double> &) const override
+        {
+            throw ompl::Exception("DirectMotionValidator", "lastValid is not used by the planners");
+        }
+
+    private:
+        std::function<bool(const ob::State *)> free_;
+    };
+} // namespace
+
+TEST(MultiPathPlanner, StageCheckCountsAddUpToTheChecksTheSpaceWasAsked)
+{
+    for (const auto &name : multiPathPlanners)
+    {
+        SCOPED_TRACE(name);
+        auto ss = test::blockProblem();
+        const auto si = ss->getSpaceInformation();
+        const auto world = si->getStateValidityChecker();
+        std::size_t stateChecks = 0;
+        si->setStateValidityChecker([&stateChecks, world](const ob::State *s) {
+            ++stateChecks;
+            return world->isValid(s);
+        });
+        si->setMotionValidator(
+            std::make_shared<DirectMotionValidator>(si, [world](const ob::State *s) { return world->isValid(s); }));
+        si->setup();
+        auto p = makePlanner(name, si);
+        applySettings(*p, {{"seed", "2"}, {"samples", "300"}, {"uvd_resolution", "0.05"}}, OtherSettings::refuse);
+        ss->setPlanner(p);
+        ASSERT_EQ(ss->solve(10.0), ob::PlannerStatus::EXACT_SOLUTION);
+        const auto &statistics = dynamic_cast<const MultiPathPlanner &>(*p).statistics();
+        double states = 0, motions = 0;
+        for (const auto &stage : {roadmapStage, clusteringStage, pathSearchStage, filteringStage})
+        {
+            states += statistics[stage.stateChecks];
+            motions += statistics[stage.motionChecks];
+        }
+        const auto &validator = *si->getMotionValidator();
+        EXPECT_EQ(motions, static_cast<double>(validator.getValidMotionCount() + validator.getInvalidMotionCount()));
+        // Reading the query checks the start and the goal, outside every stage.
+        EXPECT_EQ(states + 2, static_cast<double>(stateChecks));
+        EXPECT_GT(statistics[Statistic::roadmapMotionChecks], 0.0);
+        EXPECT_GT(statistics[Statistic::filteringMotionChecks], 0.0);
+    }
+}
+
 TEST(MultiPathPlanner, EveryPlannerFillsEveryStatisticItRegisters)
 {
     for (const auto &name : multiPathPlanners)
@@ -147,8 +222,13 @@ TEST(MultiPathPlanner, EveryPlannerFillsEveryStatisticItRegisters)
         {
             const bool has = registered.count(info.property) == 1;
             EXPECT_EQ(has, !info.clusteringOnly || name == "CTopPRM") << info.property;
-            if (has)
+            // A stage may need no checks at all (CTopPRM's search runs on the cluster graph).
+            const bool checkCount = std::string(info.property).find("checks INTEGER") != std::string::npos &&
+                                    info.id != Statistic::uvdChecks;
+            if (has && !checkCount)
                 EXPECT_GT(std::stod(registered.at(info.property)()), 0.0) << info.property;
+            if (has && checkCount)
+                EXPECT_GE(std::stod(registered.at(info.property)()), 0.0) << info.property;
         }
         const auto &statistics = dynamic_cast<const MultiPathPlanner &>(*p).statistics();
         EXPECT_EQ(statistics[Statistic::distinctPaths],

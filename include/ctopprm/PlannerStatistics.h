@@ -24,6 +24,14 @@ namespace ctopprm
         clusteringMs,
         pathSearchMs,
         filteringMs,
+        roadmapStateChecks,
+        roadmapMotionChecks,
+        clusteringStateChecks,
+        clusteringMotionChecks,
+        pathSearchStateChecks,
+        pathSearchMotionChecks,
+        filteringStateChecks,
+        filteringMotionChecks,
     };
 
     /// How a statistic is published: its OMPL progress-property name (the last
@@ -36,7 +44,7 @@ namespace ctopprm
     };
 
     /// Every statistic, in the order of the enum.
-    inline constexpr std::array<StatisticInfo, 10> statisticTable{{
+    inline constexpr std::array<StatisticInfo, 18> statisticTable{{
         {Statistic::roadmapVertices, "roadmap vertices INTEGER", false},
         {Statistic::roadmapEdges, "roadmap edges INTEGER", false},
         {Statistic::clusters, "clusters INTEGER", true},
@@ -47,7 +55,33 @@ namespace ctopprm
         {Statistic::clusteringMs, "clustering time ms REAL", true},
         {Statistic::pathSearchMs, "path search time ms REAL", false},
         {Statistic::filteringMs, "filtering time ms REAL", false},
+        {Statistic::roadmapStateChecks, "roadmap state checks INTEGER", false},
+        {Statistic::roadmapMotionChecks, "roadmap motion checks INTEGER", false},
+        {Statistic::clusteringStateChecks, "clustering state checks INTEGER", true},
+        {Statistic::clusteringMotionChecks, "clustering motion checks INTEGER", true},
+        {Statistic::pathSearchStateChecks, "path search state checks INTEGER", false},
+        {Statistic::pathSearchMotionChecks, "path search motion checks INTEGER", false},
+        {Statistic::filteringStateChecks, "filtering state checks INTEGER", false},
+        {Statistic::filteringMotionChecks, "filtering motion checks INTEGER", false},
     }};
+
+    /// The figures of one stage of the solve outline: its time and the
+    /// validity (state) and motion checks it asked of the space information.
+    struct StageStatistics
+    {
+        Statistic ms;
+        Statistic stateChecks;
+        Statistic motionChecks;
+    };
+
+    inline constexpr StageStatistics roadmapStage{Statistic::roadmapMs, Statistic::roadmapStateChecks,
+                                                  Statistic::roadmapMotionChecks};
+    inline constexpr StageStatistics clusteringStage{Statistic::clusteringMs, Statistic::clusteringStateChecks,
+                                                     Statistic::clusteringMotionChecks};
+    inline constexpr StageStatistics pathSearchStage{Statistic::pathSearchMs, Statistic::pathSearchStateChecks,
+                                                     Statistic::pathSearchMotionChecks};
+    inline constexpr StageStatistics filteringStage{Statistic::filteringMs, Statistic::filteringStateChecks,
+                                                    Statistic::filteringMotionChecks};
 
     /**
      * \brief The statistics of one solve. Stages report into it while the solve

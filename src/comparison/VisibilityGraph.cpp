@@ -1,5 +1,7 @@
 #include "comparison/VisibilityGraph.h"
 
+#include "pipeline/CheckCounts.h"
+
 #include <ctopprm/PlannerDataProperties.h>
 
 #include "pipeline/PlannerDataExport.h"
@@ -46,7 +48,7 @@ namespace ctopprm
     {
         std::vector<Vertex> seen;
         for (auto v : boost::make_iterator_range(boost::vertices(graph_)))
-            if (graph_[v].guard && si_->checkMotion(state, graph_[v].state))
+            if (graph_[v].guard && countedCheckMotion(*si_, state, graph_[v].state))
             {
                 seen.push_back(v);
                 if (seen.size() >= limit)

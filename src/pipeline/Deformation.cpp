@@ -1,5 +1,7 @@
 #include "pipeline/Deformation.h"
 
+#include "pipeline/CheckCounts.h"
+
 #include "pipeline/PathSampling.h"
 
 #include <algorithm>
@@ -63,7 +65,7 @@ namespace ctopprm
                 const double length = si.distance(p, q);
                 if (length <= uvdResolution_)
                     return true;
-                if (si.checkMotion(p, q))
+                if (countedCheckMotion(si, p, q))
                     return true;
                 const auto pieces = static_cast<std::size_t>(std::ceil(length / uvdResolution_));
                 ompl::base::State *between = si.allocState();
@@ -72,7 +74,7 @@ namespace ctopprm
                 {
                     si.getStateSpace()->interpolate(p, q, static_cast<double>(k) / static_cast<double>(pieces),
                                                     between);
-                    if (!si.isValid(between))
+                    if (!countedIsValid(si, between))
                     {
                         valid = false;
                         break;

@@ -1,5 +1,7 @@
 #include "pipeline/PathShortening.h"
 
+#include "pipeline/CheckCounts.h"
+
 #include "pipeline/PathSampling.h"
 
 namespace ctopprm
@@ -22,7 +24,7 @@ namespace ctopprm
             while (anchor + 1 < m)
             {
                 std::size_t reach = anchor;
-                while (reach + 1 < m && !ptc && si->checkMotion(at(anchor), at(reach + 1)))
+                while (reach + 1 < m && !ptc && countedCheckMotion(*si, at(anchor), at(reach + 1)))
                     ++reach;
                 if (ptc)
                 {

@@ -1,5 +1,7 @@
 #include "pipeline/Roadmap.h"
 
+#include "pipeline/CheckCounts.h"
+
 #include "pipeline/SeededSampler.h"
 
 #include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
@@ -107,7 +109,7 @@ namespace ctopprm
                 const auto key = std::minmax(v, n);
                 if (!neighbours_->tried.insert(key).second)
                     continue;
-                if (si->checkMotion(roadmap_.state(v), roadmap_.state(n)))
+                if (countedCheckMotion(*si, roadmap_.state(v), roadmap_.state(n)))
                     roadmap_.addEdge(v, n);
             }
         }

@@ -1,5 +1,7 @@
 #include "pipeline/SeededSampler.h"
 
+#include "pipeline/CheckCounts.h"
+
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SO2StateSpace.h>
 #include <ompl/base/spaces/SO3StateSpace.h>
@@ -111,7 +113,7 @@ namespace ctopprm
         while (budget > 0 && !ptc)
         {
             --budget;
-            if (sampler.sample(out) && si.isValid(out))
+            if (sampler.sample(out) && countedIsValid(si, out))
                 return true;
         }
         return false;

@@ -2,25 +2,35 @@
 
 #include <ctopprm/PlannerStatistics.h>
 
+#include "pipeline/CheckCounts.h"
+
 #include <ompl/util/Time.h>
 
 namespace ctopprm
 {
-    /// Adds the milliseconds of its own lifetime to one statistic of a solve,
-    /// so a stage is timed by the scope that runs it, whatever way it leaves.
+    /// Adds the milliseconds of its own lifetime, and the state and motion
+    /// checks made on this thread meanwhile, to one stage's statistics, so a
+    /// stage is measured by the scope that runs it, whatever way it leaves.
     class StageTimer
     {
     public:
-        StageTimer(PlannerStatistics &statistics, Statistic time)
-            : statistics_(statistics), time_(time), began_(ompl::time::now())
+        StageTimer(PlannerStatistics &statistics, StageStatistics stage)
+            : statistics_(statistics), stage_(stage), began_(ompl::time::now()), checks_(threadCheckCounts())
         {}
-        ~StageTimer() { statistics_.add(time_, 1000.0 * ompl::time::seconds(ompl::time::now() - began_)); }
+        ~StageTimer()
+        {
+            const CheckCounts &now = threadCheckCounts();
+            statistics_.add(stage_.ms, 1000.0 * ompl::time::seconds(ompl::time::now() - began_));
+            statistics_.add(stage_.stateChecks, static_cast<double>(now.states - checks_.states));
+            statistics_.add(stage_.motionChecks, static_cast<double>(now.motions - checks_.motions));
+        }
         StageTimer(const StageTimer &) = delete;
         StageTimer &operator=(const StageTimer &) = delete;
 
     private:
         PlannerStatistics &statistics_;
-        Statistic time_;
+        StageStatistics stage_;
         ompl::time::point began_;
+        CheckCounts checks_;
     };
 } // namespace ctopprm
