@@ -1,7 +1,5 @@
 #include "pipeline/PathSampling.h"
 
-#include "pipeline/CheckCounts.h"
-
 #include <algorithm>
 #include <cmath>
 
@@ -64,8 +62,7 @@ namespace ctopprm
             for (unsigned int j = 1; j < pieces; ++j)
             {
                 si->getStateSpace()->interpolate(a, b, static_cast<double>(j) / pieces, between);
-                if (countedIsValid(*si, between))
-                    dense.append(between);
+                dense.append(between);
             }
             dense.append(b);
         }

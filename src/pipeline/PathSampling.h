@@ -32,8 +32,9 @@ namespace ctopprm
 
     /// \p path with every segment split into pieces no longer than \p spacing;
     /// the original vertices are kept, so each piece lies on a checked motion.
-    /// An interior point that is not a valid state is left out: a discrete
-    /// motion validator may pass a motion that grazes an obstacle between
-    /// its checks.
+    /// The interior points are not checked: a discrete motion validator may
+    /// have passed a motion that grazes an obstacle between its checks, so a
+    /// caller that keeps one must check it (the shortening keeps only points
+    /// that ended a checked motion).
     ompl::geometric::PathGeometric densify(const ompl::geometric::PathGeometric &path, double spacing);
 } // namespace ctopprm

@@ -8,7 +8,10 @@ namespace ctopprm
 {
     namespace
     {
-        /// One greedy pass from the path's first state to its last.
+        /// One greedy pass from the path's first state to its last. A point
+        /// becomes an anchor only as the end of a motion that passed
+        /// checkMotion, which checks the end state too, so the dense points
+        /// need no validity check of their own.
         ompl::geometric::PathGeometric pull(const ompl::geometric::PathGeometric &path, double uvdResolution,
                                             const ompl::base::PlannerTerminationCondition &ptc)
         {
@@ -26,13 +29,10 @@ namespace ctopprm
                 std::size_t reach = anchor;
                 while (reach + 1 < m && !ptc && countedCheckMotion(*si, at(anchor), at(reach + 1)))
                     ++reach;
+                // The dense points past the anchor were never checked: an
+                // interrupted pass keeps the path it was given.
                 if (ptc)
-                {
-                    // Keep the unvisited rest as it was: still a valid path.
-                    for (std::size_t i = anchor + 1; i < m; ++i)
-                        result.append(at(i));
-                    return result;
-                }
+                    return path;
                 // Nothing reachable happens only where a discrete motion
                 // validator passed a motion that it rejects piecewise; the
                 // pass then keeps the path it was given.

@@ -16,7 +16,7 @@ namespace ctopprm
     ///
     /// Unlike the authors' code it needs no distance field and never adds a
     /// point whose motions were not checked. When \p ptc fires it returns the
-    /// best path so far, which is still valid.
+    /// result of the last finished pass (\p path itself if none finished).
     ompl::geometric::PathGeometric shortenPath(const ompl::geometric::PathGeometric &path, double uvdResolution,
                                                const ompl::base::PlannerTerminationCondition &ptc);
 } // namespace ctopprm

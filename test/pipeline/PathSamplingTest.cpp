@@ -31,13 +31,3 @@ TEST(PathSampling, DensifyKeepsTheVerticesAndSplitsEachSegment)
     EXPECT_EQ(test::xy(dense.getState(5)), std::make_pair(1.0, 0.25));
     EXPECT_EQ(test::xy(dense.getState(6)), std::make_pair(1.0, 0.5));
 }
-
-TEST(PathSampling, DensifyLeavesOutInteriorPointsThatAreNotValid)
-{
-    // A sliver at x = 0.5 that a coarse motion check would step over.
-    const auto si = test::planarWorld(5, 5, {{0.45, -1, 0.55, 1}});
-    const auto dense = densify(test::polyline(si, {{0, 0}, {1, 0}}), 0.25);
-    ASSERT_EQ(dense.getStateCount(), 4u);
-    for (unsigned int i = 0; i < dense.getStateCount(); ++i)
-        EXPECT_NE(test::xy(dense.getState(i)).first, 0.5);
-}

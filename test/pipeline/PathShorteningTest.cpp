@@ -60,3 +60,17 @@ TEST(PathShortening, ReturnsAValidPathWhenInterrupted)
     EXPECT_TRUE(stopped.check());
     EXPECT_LE(stopped.length(), detour.length() + 1e-9);
 }
+
+TEST(PathShortening, KeepsNoUncheckedPointWhereACoarseMotionCheckSteppedOverAnObstacle)
+{
+    // A sliver at x = 0.5: OMPL's discrete check every 0.4 m (at x = 1/3, 2/3) passes the
+    // motion (0, 0) -> (1, 0) over it; the path's points every 0.25 m put
+    // one inside. No state of the result may be invalid.
+    const auto si = test::planarWorld(5, 5, {{0.45, -1, 0.55, 1}}, 0.4);
+    const auto path = test::polyline(si, {{0, 0}, {1, 0}, {1, 2}});
+    ASSERT_TRUE(si->checkMotion(path.getState(0), path.getState(1)));
+    const auto shortened = shortenPath(path, 0.25, never);
+    for (unsigned int i = 0; i < shortened.getStateCount(); ++i)
+        EXPECT_TRUE(si->isValid(shortened.getState(i))) << "state " << i;
+    EXPECT_LE(shortened.length(), path.length() + 1e-9);
+}
