@@ -37,6 +37,11 @@ namespace ctopprm
         return run_->build(context.sampler, roadmapSettings(settings_), context.ptc, context.statistics);
     }
 
+    bool CTopPRM::growRoadmap(const SolveContext &context)
+    {
+        return run_->grow(settings_.samples, context.ptc, context.statistics) && run_->shortest.has_value();
+    }
+
     void CTopPRM::prepareSearch(const SolveContext &context)
     {
         ConnectionPaths connectionPaths(run_->roadmap, context.uvdResolution, context.statistics);

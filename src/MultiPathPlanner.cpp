@@ -238,7 +238,15 @@ namespace ctopprm
         auto fallback = roadmapPath();
         if (!fallback && !raw.empty())
             fallback = raw.front();
-        addSolutions(std::move(raw), std::move(fallback), context.uvdResolution, ptc);
+        auto classes = firstClasses(std::move(raw), std::move(fallback), context.uvdResolution, ptc);
+        statistics_.set(Statistic::rounds, 1);
+        publish(classes, false);
+        if (anytime())
+        {
+            for (const auto &path : classes)
+                reportNewClass(path);
+            anytimeRounds(context, classes);
+        }
         if (statistics_[Statistic::distinctPaths] == 0)
             return ompl::base::PlannerStatus::TIMEOUT;
         OMPL_INFORM("%s: %.0f distinct paths of %.0f candidates, roadmap of %.0f vertices", getName().c_str(),
@@ -247,24 +255,91 @@ namespace ctopprm
         return ompl::base::PlannerStatus::EXACT_SOLUTION;
     }
 
-    void MultiPathPlanner::addSolutions(std::vector<ompl::geometric::PathGeometric> raw,
-                                        std::optional<ompl::geometric::PathGeometric> fallback, double uvdResolution,
-                                        const ompl::base::PlannerTerminationCondition &ptc)
+    std::vector<ompl::geometric::PathGeometric>
+    MultiPathPlanner::firstClasses(std::vector<ompl::geometric::PathGeometric> raw,
+                                   std::optional<ompl::geometric::PathGeometric> fallback, double uvdResolution,
+                                   const ompl::base::PlannerTerminationCondition &ptc)
     {
         StageTimer timer(statistics_, filteringStage);
-        statistics_.set(Statistic::rawPaths, static_cast<double>(raw.size()));
-        FilterSettings filter;
-        filter.kappaS = sharedSettings().kappaS;
-        filter.uvdResolution = uvdResolution;
-        auto paths = filterPaths(std::move(raw), filter, ptc, statistics_, observer_);
+        statistics_.add(Statistic::rawPaths, static_cast<double>(raw.size()));
+        auto paths = filterPaths(std::move(raw), filterSettings(uvdResolution), ptc, statistics_, observer_);
         if (paths.empty() && fallback)
         {
             OMPL_INFORM("%s: no distinct path finished; returning a roadmap path", getName().c_str());
             paths.push_back(ptc ? *fallback : shortenPath(*fallback, uvdResolution, ptc));
         }
-        statistics_.set(Statistic::distinctPaths, static_cast<double>(paths.size()));
-        for (auto &p : paths)
-            pdef_->addSolutionPath(std::make_shared<ompl::geometric::PathGeometric>(std::move(p)), false, 0.0,
-                                   getName());
+        return paths;
+    }
+
+    void MultiPathPlanner::anytimeRounds(const SolveContext &context,
+                                         std::vector<ompl::geometric::PathGeometric> &classes)
+    {
+        const auto &ptc = context.ptc;
+        while (!ptc)
+        {
+            {
+                StageTimer timer(statistics_, roadmapStage);
+                if (!growRoadmap(context))
+                    return;
+            }
+            {
+                StageTimer timer(statistics_, clusteringStage);
+                prepareSearch(context);
+            }
+            std::vector<ompl::geometric::PathGeometric> raw;
+            {
+                StageTimer timer(statistics_, pathSearchStage);
+                raw = findRawPaths(context);
+            }
+            if (ptc)
+                return;
+            StageTimer timer(statistics_, filteringStage);
+            statistics_.add(Statistic::rawPaths, static_cast<double>(raw.size()));
+            const auto settings = filterSettings(context.uvdResolution);
+            auto found = filterPaths(std::move(raw), settings, ptc, statistics_);
+            classes = mergeClasses(classes, std::move(found), settings, ptc, statistics_,
+                                   [this](const auto &path) { reportNewClass(path); });
+            statistics_.add(Statistic::rounds, 1);
+            publish(classes, true);
+        }
+    }
+
+    FilterSettings MultiPathPlanner::filterSettings(double uvdResolution) const
+    {
+        FilterSettings filter;
+        filter.kappaS = sharedSettings().kappaS;
+        filter.uvdResolution = uvdResolution;
+        return filter;
+    }
+
+    void MultiPathPlanner::reportNewClass(const ompl::geometric::PathGeometric &path) const
+    {
+        const auto &callback = pdef_->getIntermediateSolutionCallback();
+        if (!callback)
+            return;
+        std::vector<const ompl::base::State *> states;
+        for (std::size_t i = 0; i < path.getStateCount(); ++i)
+            states.push_back(path.getState(static_cast<unsigned int>(i)));
+        const auto &objective = pdef_->getOptimizationObjective();
+        callback(this, states, objective ? path.cost(objective) : ompl::base::Cost(path.length()));
+    }
+
+    void MultiPathPlanner::publish(const std::vector<ompl::geometric::PathGeometric> &classes, bool replace)
+    {
+        if (replace)
+            pdef_->clearSolutionPaths();
+        statistics_.set(Statistic::distinctPaths, static_cast<double>(classes.size()));
+        for (const auto &p : classes)
+            pdef_->addSolutionPath(std::make_shared<ompl::geometric::PathGeometric>(p), false, 0.0, getName());
+    }
+
+    bool MultiPathPlanner::anytime() const
+    {
+        return false;
+    }
+
+    bool MultiPathPlanner::growRoadmap(const SolveContext &)
+    {
+        return false;
     }
 } // namespace ctopprm

@@ -5,6 +5,7 @@
 #include "pipeline/Deformation.h"
 
 #include <ompl/base/PlannerData.h>
+#include <ompl/base/ScopedState.h>
 #include <ompl/base/goals/GoalRegion.h>
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
@@ -85,6 +86,67 @@ TEST(CTopPRM, FindsBothWaysAroundABlockInSimpleSetup)
     ASSERT_EQ(ss->solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
     EXPECT_EQ(ss->getProblemDefinition()->getSolutionCount(), 2u);
     expectDistinctValidPaths(*ss, 1.5);
+}
+
+namespace
+{
+    //  y
+    //  6 +----------------------------+
+    //    |      +--+      +--+        |   three blocks across the way: eight
+    //  3 S      |  |  +--+|  |        G   classes, of which a 40-sample
+    //    |      +--+  |  |+--+        |   roadmap finds only some
+    //  0 +------------+--+------------+ x
+    og::SimpleSetupPtr threeBlocks(unsigned int seed, unsigned int anytime)
+    {
+        auto ss = std::make_shared<og::SimpleSetup>(
+            test::planarWorld(12, 6, {{3, 2, 4, 4.5}, {5.5, 1.5, 6.5, 3.8}, {8, 2.2, 9, 4.2}}, 0.02));
+        const auto ends = test::polyline(ss->getSpaceInformation(), {{0.5, 3}, {11.5, 3}});
+        ob::ScopedState<> start(ss->getStateSpace(), ends.getState(0));
+        ob::ScopedState<> goal(ss->getStateSpace(), ends.getState(1));
+        ss->setStartAndGoalStates(start, goal);
+        auto planner = std::make_shared<CTopPRM>(ss->getSpaceInformation());
+        CTopPRMSettings settings;
+        settings.seed = seed;
+        settings.samples = 40;
+        settings.kappaS = 3.0;
+        settings.kappaP = 2.0;
+        settings.maxRawPaths = 50;
+        settings.uvdResolution = 0.05;
+        settings.anytime = anytime;
+        planner->setSettings(settings);
+        ss->setPlanner(planner);
+        return ss;
+    }
+} // namespace
+
+TEST(CTopPRM, AnytimeRoundsFindMoreClassesWithTimeAndReportEachNewOne)
+{
+    std::size_t onePass = 0, anytime = 0;
+    for (unsigned int seed = 1; seed <= 4; ++seed)
+    {
+        SCOPED_TRACE(seed);
+        auto single = threeBlocks(seed, 0);
+        ASSERT_EQ(single->solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
+        onePass += single->getProblemDefinition()->getSolutionCount();
+        expectDistinctValidPaths(*single, 3.0);
+
+        auto ss = threeBlocks(seed, 1);
+        std::size_t reported = 0;
+        ss->getProblemDefinition()->setIntermediateSolutionCallback(
+            [&](const ob::Planner *, const std::vector<const ob::State *> &states, const ob::Cost &) {
+                EXPECT_GE(states.size(), 2u);
+                ++reported;
+            });
+        ASSERT_EQ(ss->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
+        const auto &statistics = dynamic_cast<const CTopPRM &>(*ss->getPlanner()).statistics();
+        EXPECT_GT(statistics[Statistic::rounds], 1.0);
+        EXPECT_GT(statistics[Statistic::roadmapVertices], 40.0);
+        const auto count = ss->getProblemDefinition()->getSolutionCount();
+        anytime += count;
+        EXPECT_GE(reported, count) << "every class returned was reported when it appeared";
+        expectDistinctValidPaths(*ss, 3.0);
+    }
+    EXPECT_GT(anytime, onePass);
 }
 
 TEST(CTopPRM, SameSeedGivesTheSamePathsBitForBit)

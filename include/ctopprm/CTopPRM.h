@@ -56,6 +56,8 @@ namespace ctopprm
         std::vector<ompl::geometric::PathGeometric> findRawPaths(const SolveContext &context) override;
         std::optional<ompl::geometric::PathGeometric> roadmapPath() const override;
         void releaseRun() override;
+        bool anytime() const override { return settings_.anytime == 1; }
+        bool growRoadmap(const SolveContext &context) override;
 
     private:
         struct Run;

@@ -30,6 +30,14 @@ namespace ctopprm
         /// before it is filtered, so this bounds the filtering time (about 5 ms a
         /// path in the building, measured in docs/benchmarks.md).
         unsigned int maxRawPaths{500};
+        /// 0: one pass, as the paper. 1: anytime - while the termination
+        /// condition leaves time after a pass, grow the roadmap by `samples`
+        /// more vertices, cluster and search it again, and merge the new
+        /// classes into the solutions (each new class is reported through the
+        /// ProblemDefinition's intermediate-solution callback), so the classes
+        /// found grow with the time given. Runs then repeat for a seed only
+        /// as far as the same number of rounds fits in the time.
+        unsigned int anytime{0};
 
         /// Throws std::invalid_argument naming the first field out of range,
         /// or min_clusters above max_clusters.
@@ -45,6 +53,7 @@ namespace ctopprm
             visit(SettingField<S, unsigned int>{"min_clusters", &S::minClusters, 2, 1e5, "2:1:100"});
             visit(SettingField<S, double>{"kappa_p", &S::kappaP, 1, 100, "1.:0.1:5."});
             visit(SettingField<S, unsigned int>{"max_raw_paths", &S::maxRawPaths, 1, 1e6, "10:10:100000"});
+            visit(SettingField<S, unsigned int>{"anytime", &S::anytime, 0, 1, "0:1:1"});
         }
     };
 } // namespace ctopprm

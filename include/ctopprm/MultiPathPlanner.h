@@ -21,6 +21,7 @@
 namespace ctopprm
 {
     class SeededSampler;
+    struct FilterSettings;
 
     /**
      * \brief Base of the planners that return several topologically distinct
@@ -90,6 +91,14 @@ namespace ctopprm
         virtual void prepareSearch(const SolveContext &context);
         /// The candidate paths, start to goal, before filtering.
         virtual std::vector<ompl::geometric::PathGeometric> findRawPaths(const SolveContext &context) = 0;
+        /// Whether to plan anytime: after the first pass, rounds of
+        /// growRoadmap() -> prepareSearch() -> findRawPaths() -> filtering,
+        /// each merging its classes into the solutions, while time is left.
+        /// False by default (the paper's one pass).
+        virtual bool anytime() const;
+        /// Grows the roadmap of this solve for another anytime round; false
+        /// (the default) when the planner cannot, which ends the rounds.
+        virtual bool growRoadmap(const SolveContext &context);
         /// A start-goal path of the roadmap to return when no raw path finishes
         /// filtering in time; none by default (the first raw path then serves).
         virtual std::optional<ompl::geometric::PathGeometric> roadmapPath() const;
@@ -117,9 +126,18 @@ namespace ctopprm
         /// more than maxSamplesAcrossSpace of it.
         double resolveUvdResolution() const;
         static constexpr double maxSamplesAcrossSpace = 1e6;
-        void addSolutions(std::vector<ompl::geometric::PathGeometric> raw,
-                          std::optional<ompl::geometric::PathGeometric> fallback, double uvdResolution,
-                          const ompl::base::PlannerTerminationCondition &ptc);
+        /// The first pass's distinct paths from \p raw (a roadmap path when none finishes in time).
+        std::vector<ompl::geometric::PathGeometric> firstClasses(std::vector<ompl::geometric::PathGeometric> raw,
+                                                                 std::optional<ompl::geometric::PathGeometric> fallback,
+                                                                 double uvdResolution,
+                                                                 const ompl::base::PlannerTerminationCondition &ptc);
+        /// Anytime rounds while \p ptc allows, merging into \p classes.
+        void anytimeRounds(const SolveContext &context, std::vector<ompl::geometric::PathGeometric> &classes);
+        FilterSettings filterSettings(double uvdResolution) const;
+        /// Reports \p path to the ProblemDefinition's intermediate-solution callback, if it has one.
+        void reportNewClass(const ompl::geometric::PathGeometric &path) const;
+        /// Puts \p classes into the ProblemDefinition, replacing those of earlier rounds.
+        void publish(const std::vector<ompl::geometric::PathGeometric> &classes, bool replace);
         void release();
 
         ompl::base::State *start_{nullptr};

@@ -32,6 +32,7 @@ namespace ctopprm
         pathSearchMotionChecks,
         filteringStateChecks,
         filteringMotionChecks,
+        rounds,
     };
 
     /// How a statistic is published: its OMPL progress-property name (the last
@@ -44,7 +45,7 @@ namespace ctopprm
     };
 
     /// Every statistic, in the order of the enum.
-    inline constexpr std::array<StatisticInfo, 18> statisticTable{{
+    inline constexpr std::array<StatisticInfo, 19> statisticTable{{
         {Statistic::roadmapVertices, "roadmap vertices INTEGER", false},
         {Statistic::roadmapEdges, "roadmap edges INTEGER", false},
         {Statistic::clusters, "clusters INTEGER", true},
@@ -63,6 +64,7 @@ namespace ctopprm
         {Statistic::pathSearchMotionChecks, "path search motion checks INTEGER", false},
         {Statistic::filteringStateChecks, "filtering state checks INTEGER", false},
         {Statistic::filteringMotionChecks, "filtering motion checks INTEGER", false},
+        {Statistic::rounds, "rounds INTEGER", false},
     }};
 
     /// The figures of one stage of the solve outline: its time and the

@@ -96,6 +96,10 @@ namespace ctopprm
     std::optional<bool> uvdDeformable(const ompl::geometric::PathGeometric &a, const ompl::geometric::PathGeometric &b,
                                       double uvdResolution, const ompl::base::PlannerTerminationCondition &ptc)
     {
+        // The greedy walk breaks ties by which path it advances: the longer
+        // path always plays a, so the answer does not depend on the order.
+        if (b.length() > a.length())
+            return uvdDeformable(b, a, uvdResolution, ptc);
         const auto &si = a.getSpaceInformation();
         const double longest = std::max(a.length(), b.length());
         const auto n = std::max<std::size_t>(static_cast<std::size_t>(std::ceil(longest / uvdResolution)) + 1, 2);

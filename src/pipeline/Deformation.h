@@ -34,8 +34,9 @@ namespace ctopprm
     /// the validity of its ends, so a path and a copy of it are one class even
     /// where a discrete motion validator let the path graze an obstacle.
     ///
-    /// True when deformable, false when not; nothing when \p ptc fired
-    /// before the answer was known.
+    /// Symmetric: uvdDeformable(a, b) == uvdDeformable(b, a). True when
+    /// deformable, false when not; nothing when \p ptc fired before the
+    /// answer was known.
     std::optional<bool> uvdDeformable(const ompl::geometric::PathGeometric &a, const ompl::geometric::PathGeometric &b,
                                       double uvdResolution, const ompl::base::PlannerTerminationCondition &ptc);
 

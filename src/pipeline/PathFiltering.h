@@ -6,6 +6,7 @@
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/geometric/PathGeometric.h>
 
+#include <functional>
 #include <vector>
 
 namespace ctopprm
@@ -39,6 +40,21 @@ namespace ctopprm
                                                              double uvdResolution,
                                                              const ompl::base::PlannerTerminationCondition &ptc,
                                                              PlannerStatistics &statistics);
+
+    /// Anytime planning: the classes of \p kept (one path each, from earlier
+    /// rounds) together with those of \p found (a later round's filterPaths()).
+    /// Both lists are filtered together as keepDistinct() does (shortest
+    /// first, each path kept unless UVD-deformable into one kept before it;
+    /// two of \p kept are not compared again), so the result is pairwise
+    /// distinct. A kept path of \p found is a new class, shown to
+    /// \p onNewClass, unless a path of \p kept was deformable into it. The
+    /// result is sorted, shortest first, and pruned to kappaS x the
+    /// shortest. When \p ptc fires, \p kept.
+    std::vector<ompl::geometric::PathGeometric>
+    mergeClasses(const std::vector<ompl::geometric::PathGeometric> &kept,
+                 std::vector<ompl::geometric::PathGeometric> found, const FilterSettings &settings,
+                 const ompl::base::PlannerTerminationCondition &ptc, PlannerStatistics &statistics,
+                 const std::function<void(const ompl::geometric::PathGeometric &)> &onNewClass);
 
     /// Drops paths longer than \p kappaS times the shortest of \p paths.
     void pruneLong(std::vector<ompl::geometric::PathGeometric> &paths, double kappaS);

@@ -129,6 +129,13 @@ namespace ctopprm
                                                      const ompl::base::PlannerTerminationCondition &ptc)
     {
         RoadmapBuilder builder(roadmap, sampler, settings);
+        return buildConnectedRoadmap(builder, roadmap, settings, ptc);
+    }
+
+    std::optional<RoadmapPath> buildConnectedRoadmap(RoadmapBuilder &builder, const Roadmap &roadmap,
+                                                     const RoadmapSettings &settings,
+                                                     const ompl::base::PlannerTerminationCondition &ptc)
+    {
         std::optional<RoadmapPath> shortest;
         for (unsigned int batch = settings.samples - 2; !ptc && !shortest; batch = settings.samples)
         {
@@ -144,9 +151,25 @@ namespace ctopprm
     bool QueryRoadmap::build(SeededSampler &sampler, const RoadmapSettings &settings,
                              const ompl::base::PlannerTerminationCondition &ptc, PlannerStatistics &statistics)
     {
-        shortest = buildConnectedRoadmap(roadmap, sampler, settings, ptc);
+        builder_ = std::make_unique<RoadmapBuilder>(roadmap, sampler, settings);
+        shortest = buildConnectedRoadmap(*builder_, roadmap, settings, ptc);
+        report(statistics);
+        return shortest.has_value();
+    }
+
+    bool QueryRoadmap::grow(unsigned int count, const ompl::base::PlannerTerminationCondition &ptc,
+                            PlannerStatistics &statistics)
+    {
+        if (!builder_ || builder_->grow(count, ptc) == 0)
+            return false;
+        shortest = ctopprm::shortestPath(roadmap, roadmap.start(), roadmap.goal());
+        report(statistics);
+        return true;
+    }
+
+    void QueryRoadmap::report(PlannerStatistics &statistics) const
+    {
         statistics.set(Statistic::roadmapVertices, static_cast<double>(roadmap.vertexCount()));
         statistics.set(Statistic::roadmapEdges, static_cast<double>(roadmap.edgeCount()));
-        return shortest.has_value();
     }
 } // namespace ctopprm

@@ -8,6 +8,7 @@
 
 #include <boost/graph/adjacency_list.hpp>
 
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -125,6 +126,11 @@ namespace ctopprm
                                                      const RoadmapSettings &settings,
                                                      const ompl::base::PlannerTerminationCondition &ptc);
 
+    /// buildConnectedRoadmap() with a builder of the caller's, which can grow the roadmap further.
+    std::optional<RoadmapPath> buildConnectedRoadmap(RoadmapBuilder &builder, const Roadmap &roadmap,
+                                                     const RoadmapSettings &settings,
+                                                     const ompl::base::PlannerTerminationCondition &ptc);
+
     /// The dense roadmap of CTopPRM and the blocking-spheres planner for one
     /// query, with its shortest start-goal path once it has one.
     struct QueryRoadmap
@@ -137,10 +143,20 @@ namespace ctopprm
         /// buildConnectedRoadmap(), its size reported into \p statistics; true once connected.
         bool build(SeededSampler &sampler, const RoadmapSettings &settings,
                    const ompl::base::PlannerTerminationCondition &ptc, PlannerStatistics &statistics);
+        /// Adds up to \p count more vertices with the builder of build()
+        /// (within the same solve: it draws from that solve's sampler) and
+        /// finds the shortest path anew. False when no vertex was added.
+        bool grow(unsigned int count, const ompl::base::PlannerTerminationCondition &ptc,
+                  PlannerStatistics &statistics);
         /// The shortest start-goal path as an OMPL path; build() must have returned true.
         ompl::geometric::PathGeometric shortestPath() const { return toPath(roadmap, *shortest); }
 
         Roadmap roadmap;
         std::optional<RoadmapPath> shortest;
+
+    private:
+        void report(PlannerStatistics &statistics) const;
+
+        std::unique_ptr<RoadmapBuilder> builder_;
     };
 } // namespace ctopprm

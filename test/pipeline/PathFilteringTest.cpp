@@ -96,3 +96,34 @@ TEST(PathFiltering, ReturnsNothingUnfinishedWhenStoppedAtOnce)
         filterPaths({test::polyline(si, {{1, 3}, {1, 5.5}, {7, 5.5}, {7, 3}})}, filter(1.5, 0.05), stop, statistics)
             .empty());
 }
+
+TEST(PathFiltering, MergeClassesAddsNewClassesAndKeepsTheShorterPathOfAKnownOne)
+{
+    const auto si = world();
+    const auto lowLong = test::polyline(si, {{1, 3}, {1.5, 0.5}, {6.5, 0.5}, {7, 3}});
+    const auto lowShort = test::polyline(si, {{1, 3}, {1.8, 2.2}, {6.2, 2.2}, {7, 3}});
+    const auto high = test::polyline(si, {{1, 3}, {1.8, 4.5}, {6.2, 4.5}, {7, 3}});
+    PlannerStatistics statistics;
+    std::vector<double> reported;
+    const auto merged = mergeClasses({lowLong}, {high, lowShort}, filter(2.0, 0.05), never, statistics,
+                                     [&](const auto &p) { reported.push_back(p.length()); });
+    ASSERT_EQ(merged.size(), 2u);
+    EXPECT_NEAR(merged[0].length(), lowShort.length(), 1e-12) << "the shorter path of the low class replaces it";
+    EXPECT_NEAR(merged[1].length(), high.length(), 1e-12);
+    ASSERT_EQ(reported.size(), 1u) << "only the high class is new";
+    EXPECT_NEAR(reported[0], high.length(), 1e-12);
+    // Each found path is checked against the one earlier class only.
+    EXPECT_EQ(statistics[Statistic::uvdChecks], 2.0);
+}
+
+TEST(PathFiltering, MergeClassesPrunesToKappaSOfTheNewShortest)
+{
+    const auto si = world();
+    const auto lowShort = test::polyline(si, {{1, 3}, {1.8, 2.2}, {6.2, 2.2}, {7, 3}});
+    const auto highDetour = test::polyline(si, {{1, 3}, {1, 5.8}, {7, 5.8}, {7, 3}});
+    PlannerStatistics statistics;
+    // The detour (11.6) is within 1.5 x itself but not of the low path (about 6.3) found later.
+    const auto merged = mergeClasses({highDetour}, {lowShort}, filter(1.5, 0.05), never, statistics, {});
+    ASSERT_EQ(merged.size(), 1u);
+    EXPECT_NEAR(merged[0].length(), lowShort.length(), 1e-12);
+}
