@@ -105,8 +105,10 @@ namespace ctopprm
         const auto n = std::max<std::size_t>(static_cast<std::size_t>(std::ceil(longest / uvdResolution)) + 1, 2);
         StateList pa(si);
         StateList pb(si);
-        sampleByArcLength(a, n, pa);
-        sampleByArcLength(b, n, pb);
+        sampleByArcLength(a, n, pa, ptc);
+        sampleByArcLength(b, n, pb, ptc);
+        if (ptc)
+            return std::nullopt;
         Chords chords(pa, pb, uvdResolution, ptc);
 
         bool allFree = true;

@@ -17,8 +17,10 @@ namespace ctopprm
         return states_.back();
     }
 
-    void sampleByArcLength(const ompl::geometric::PathGeometric &path, std::size_t count, StateList &out)
+    void sampleByArcLength(const ompl::geometric::PathGeometric &path, std::size_t count, StateList &out,
+                           const ompl::base::PlannerTerminationCondition &ptc)
     {
+        PeriodicCheck stop(ptc);
         const auto &si = path.getSpaceInformation();
         const auto &space = si->getStateSpace();
         const std::size_t m = path.getStateCount();
@@ -28,7 +30,7 @@ namespace ctopprm
                                                              path.getState(static_cast<unsigned int>(i)));
         const double total = cumulative.back();
         std::size_t segment = 0;
-        for (std::size_t k = 0; k < count; ++k)
+        for (std::size_t k = 0; k < count && !stop.fired(); ++k)
         {
             const double at = total * static_cast<double>(k) / static_cast<double>(count - 1);
             while (segment + 2 < m && cumulative[segment + 1] < at)
@@ -46,8 +48,10 @@ namespace ctopprm
         }
     }
 
-    ompl::geometric::PathGeometric densify(const ompl::geometric::PathGeometric &path, double spacing)
+    ompl::geometric::PathGeometric densify(const ompl::geometric::PathGeometric &path, double spacing,
+                                           const ompl::base::PlannerTerminationCondition &ptc)
     {
+        PeriodicCheck stop(ptc);
         const auto &si = path.getSpaceInformation();
         ompl::geometric::PathGeometric dense(si);
         if (path.getStateCount() == 0)
@@ -61,6 +65,8 @@ namespace ctopprm
             const auto pieces = static_cast<unsigned int>(std::max(1.0, std::ceil(si->distance(a, b) / spacing)));
             for (unsigned int j = 1; j < pieces; ++j)
             {
+                if (stop.fired())
+                    break;
                 si->getStateSpace()->interpolate(a, b, static_cast<double>(j) / pieces, between);
                 dense.append(between);
             }

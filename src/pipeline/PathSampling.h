@@ -1,5 +1,6 @@
 #pragma once
 
+#include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/geometric/PathGeometric.h>
 
@@ -27,14 +28,40 @@ namespace ctopprm
     };
 
     /// \p count states at evenly spaced arc-length fractions 0, 1/(count-1), ..., 1
-    /// of \p path (the paper's UVD parametrisation). \p count >= 2.
-    void sampleByArcLength(const ompl::geometric::PathGeometric &path, std::size_t count, StateList &out);
+    /// of \p path (the paper's UVD parametrisation). \p count >= 2. When
+    /// \p ptc fires it stops, with fewer states in \p out.
+    void sampleByArcLength(const ompl::geometric::PathGeometric &path, std::size_t count, StateList &out,
+                           const ompl::base::PlannerTerminationCondition &ptc);
 
     /// \p path with every segment split into pieces no longer than \p spacing;
     /// the original vertices are kept, so each piece lies on a checked motion.
     /// The interior points are not checked: a discrete motion validator may
     /// have passed a motion that grazes an obstacle between its checks, so a
     /// caller that keeps one must check it (the shortening keeps only points
-    /// that ended a checked motion).
-    ompl::geometric::PathGeometric densify(const ompl::geometric::PathGeometric &path, double spacing);
+    /// that ended a checked motion). When \p ptc fires it stops, with the
+    /// points so far.
+    ompl::geometric::PathGeometric densify(const ompl::geometric::PathGeometric &path, double spacing,
+                                           const ompl::base::PlannerTerminationCondition &ptc);
+
+    /// Whether \p ptc has fired, asked every \p period calls (a loop of
+    /// cheap steps would spend more on the question than on the work).
+    class PeriodicCheck
+    {
+    public:
+        PeriodicCheck(const ompl::base::PlannerTerminationCondition &ptc, unsigned int period = 1024)
+            : ptc_(ptc), period_(period)
+        {}
+        bool fired()
+        {
+            if (++calls_ % period_ == 0)
+                fired_ = fired_ || ptc_;
+            return fired_;
+        }
+
+    private:
+        const ompl::base::PlannerTerminationCondition &ptc_;
+        unsigned int period_;
+        unsigned int calls_{0};
+        bool fired_{false};
+    };
 } // namespace ctopprm

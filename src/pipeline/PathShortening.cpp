@@ -16,7 +16,9 @@ namespace ctopprm
                                             const ompl::base::PlannerTerminationCondition &ptc)
         {
             const auto &si = path.getSpaceInformation();
-            const auto dense = densify(path, uvdResolution);
+            const auto dense = densify(path, uvdResolution, ptc);
+            if (ptc)
+                return path;
             const std::size_t m = dense.getStateCount();
             ompl::geometric::PathGeometric result(si);
             if (m == 0)

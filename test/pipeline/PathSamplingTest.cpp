@@ -10,7 +10,8 @@ TEST(PathSampling, SamplesEvenlyByArcLengthAcrossCorners)
 {
     const auto si = test::planarWorld(5, 5, {});
     StateList out(si);
-    sampleByArcLength(test::polyline(si, {{0, 0}, {2, 0}, {2, 2}}), 5, out);
+    sampleByArcLength(test::polyline(si, {{0, 0}, {2, 0}, {2, 2}}), 5, out,
+                      ompl::base::plannerNonTerminatingCondition());
     ASSERT_EQ(out.size(), 5u);
     const std::vector<std::pair<double, double>> expected{{0, 0}, {1, 0}, {2, 0}, {2, 1}, {2, 2}};
     for (std::size_t i = 0; i < 5; ++i)
@@ -23,7 +24,8 @@ TEST(PathSampling, SamplesEvenlyByArcLengthAcrossCorners)
 TEST(PathSampling, DensifyKeepsTheVerticesAndSplitsEachSegment)
 {
     const auto si = test::planarWorld(5, 5, {});
-    const auto dense = densify(test::polyline(si, {{0, 0}, {1, 0}, {1, 0.5}}), 0.3);
+    const auto dense =
+        densify(test::polyline(si, {{0, 0}, {1, 0}, {1, 0.5}}), 0.3, ompl::base::plannerNonTerminatingCondition());
     // ceil(1 / 0.3) = 4 pieces, then ceil(0.5 / 0.3) = 2.
     ASSERT_EQ(dense.getStateCount(), 7u);
     EXPECT_EQ(test::xy(dense.getState(1)), std::make_pair(0.25, 0.0));
