@@ -83,6 +83,9 @@ add_library(ctopprm_scene
   src/scene/ResolutionMotionValidator.cpp
   src/scene/GateLabeller.cpp
   src/scene/LossFunnel.cpp
+  src/scene/AabbTree.cpp
+  src/scene/PrimitiveDistance.cpp
+  src/scene/PrimitiveWorld.cpp
   src/scene/SceneSetup.cpp)
 add_library(ctopprm::scene ALIAS ctopprm_scene)
 target_include_directories(ctopprm_scene

@@ -29,6 +29,8 @@ add_executable(ctopprm_scene_tests
   scene/SceneLoaderTest.cpp
   scene/WallDecompositionTest.cpp
   scene/CollisionWorldTest.cpp
+  scene/CollisionBackendsTest.cpp
+  scene/PrimitiveDistanceTest.cpp
   scene/MotionValidatorsTest.cpp
   scene/GateLabellerTest.cpp
   scene/LossFunnelTest.cpp

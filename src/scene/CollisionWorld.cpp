@@ -1,5 +1,7 @@
 #include <ctopprm/scene/CollisionWorld.h>
 
+#include "scene/PrimitiveWorld.h"
+
 #include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
 #include <fcl/broadphase/default_broadphase_callbacks.h>
 #include <fcl/geometry/bvh/BVH_model.h>
@@ -12,6 +14,8 @@
 #include <algorithm>
 #include <limits>
 #include <map>
+#include <optional>
+#include <type_traits>
 
 namespace ctopprm::scene
 {
@@ -96,6 +100,19 @@ namespace ctopprm::scene
             return e2.dot(q) / det > 0.0;
         }
 
+        /// \p o as a primitive of the analytic back end; nothing for a mesh.
+        std::optional<PrimitiveWorld::Primitive> asPrimitive(const Obstacle &o)
+        {
+            return std::visit(
+                [](const auto &shape) -> std::optional<PrimitiveWorld::Primitive> {
+                    if constexpr (std::is_same_v<std::decay_t<decltype(shape)>, Mesh>)
+                        return std::nullopt;
+                    else
+                        return shape;
+                },
+                o);
+        }
+
         bool collides(const fcl::BroadPhaseCollisionManagerd &manager, fcl::CollisionObjectd &query)
         {
             fcl::DefaultCollisionData<double> data;
@@ -104,11 +121,17 @@ namespace ctopprm::scene
         }
     } // namespace
 
-    CollisionWorld::CollisionWorld(const std::vector<Obstacle> &obstacles)
+    CollisionWorld::CollisionWorld(const std::vector<Obstacle> &obstacles, CollisionBackend backend)
         : manager_(std::make_unique<fcl::DynamicAABBTreeCollisionManagerd>())
     {
+        std::vector<PrimitiveWorld::Primitive> primitives;
         for (const auto &o : obstacles)
         {
+            if (const auto primitive = asPrimitive(o); primitive && backend == CollisionBackend::Analytic)
+            {
+                primitives.push_back(*primitive);
+                continue;
+            }
             objects_.push_back(std::visit(ObjectMaker{}, o));
             const auto *mesh = std::get_if<Mesh>(&o);
             if (mesh == nullptr || !watertight(*mesh))
@@ -130,9 +153,16 @@ namespace ctopprm::scene
             raw.push_back(o.get());
         manager_->registerObjects(raw);
         manager_->setup();
+        if (backend == CollisionBackend::Analytic)
+            primitives_ = std::make_unique<PrimitiveWorld>(std::move(primitives));
     }
 
     CollisionWorld::~CollisionWorld() = default;
+
+    std::size_t CollisionWorld::obstacleCount() const
+    {
+        return objects_.size() + (primitives_ ? primitives_->size() : 0);
+    }
 
     bool CollisionWorld::insideSolidMesh(const Eigen::Vector3d &point) const
     {
@@ -155,6 +185,10 @@ namespace ctopprm::scene
     {
         if (insideSolidMesh(center))
             return false;
+        if (primitives_ && !primitives_->free(center, center, radius))
+            return false;
+        if (objects_.empty())
+            return true;
         fcl::CollisionObjectd query(std::make_shared<fcl::Sphered>(radius), translation(center));
         query.computeAABB();
         return !collides(*manager_, query);
@@ -169,6 +203,10 @@ namespace ctopprm::scene
         const double length = axis.norm();
         if (length < 1e-12)
             return sphereFree(a, radius);
+        if (primitives_ && !primitives_->free(a, b, radius))
+            return false;
+        if (objects_.empty())
+            return true;
         Transform tf = translation(0.5 * (a + b));
         tf.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis).toRotationMatrix();
         fcl::CollisionObjectd query(std::make_shared<fcl::Capsuled>(radius, length), tf);
@@ -178,10 +216,12 @@ namespace ctopprm::scene
 
     double CollisionWorld::distance(const Eigen::Vector3d &point) const
     {
-        if (objects_.empty())
-            return std::numeric_limits<double>::infinity();
         if (insideSolidMesh(point))
             return 0.0;
+        const double nearestPrimitive =
+            primitives_ ? primitives_->distance(point) : std::numeric_limits<double>::infinity();
+        if (objects_.empty())
+            return nearestPrimitive;
         // Unsigned distance only: Debian's FCL aborts on signed distance
         // against meshes, and inside an obstacle 0 is all a caller needs.
         fcl::CollisionObjectd query(std::make_shared<fcl::Sphered>(1e-9), translation(point));
@@ -189,6 +229,6 @@ namespace ctopprm::scene
         fcl::DefaultDistanceData<double> data;
         data.request.enable_signed_distance = false;
         manager_->distance(&query, &data, fcl::DefaultDistanceFunction);
-        return std::max(0.0, data.result.min_distance);
+        return std::min(nearestPrimitive, std::max(0.0, data.result.min_distance));
     }
 } // namespace ctopprm::scene

@@ -1,8 +1,9 @@
 #pragma once
 
 /// \file
-/// The scene's obstacles as an FCL broad-phase world, queried with spheres
-/// and capsules (a sphere swept along a segment).
+/// The scene's obstacles as a collision world, queried with spheres and
+/// capsules (a sphere swept along a segment): boxes, cylinders and spheres
+/// by closed-form distances behind a bounding-volume hierarchy, meshes by FCL.
 
 #include <ctopprm/scene/Scene.h>
 
@@ -19,14 +20,24 @@ namespace fcl
 
 namespace ctopprm::scene
 {
+    class PrimitiveWorld;
+
+    /// Which code answers the queries about boxes, cylinders and spheres.
+    enum class CollisionBackend
+    {
+        Analytic, ///< closed-form distances (PrimitiveWorld), FCL for meshes only
+        Fcl       ///< FCL for every obstacle: the reference of the differential test
+    };
+
     class CollisionWorld
     {
     public:
-        /// Builds FCL objects for every obstacle; every Obstacle alternative is
+        /// Builds the world of every obstacle; every Obstacle alternative is
         /// supported. A watertight mesh (every edge shared by two triangles) is
         /// solid: a point inside it is in collision even where no triangle is
         /// near, which FCL's surface model alone would call free.
-        explicit CollisionWorld(const std::vector<Obstacle> &obstacles);
+        explicit CollisionWorld(const std::vector<Obstacle> &obstacles,
+                                CollisionBackend backend = CollisionBackend::Analytic);
         ~CollisionWorld();
         CollisionWorld(const CollisionWorld &) = delete;
         CollisionWorld &operator=(const CollisionWorld &) = delete;
@@ -42,7 +53,7 @@ namespace ctopprm::scene
         /// +infinity in an empty world.
         double distance(const Eigen::Vector3d &point) const;
 
-        std::size_t obstacleCount() const { return objects_.size(); }
+        std::size_t obstacleCount() const;
 
         /// True when \p point is inside a watertight mesh.
         bool insideSolidMesh(const Eigen::Vector3d &point) const;
@@ -54,6 +65,7 @@ namespace ctopprm::scene
             std::vector<std::array<Eigen::Vector3d, 3>> triangles;
         };
         std::vector<SolidMesh> solids_;
+        std::unique_ptr<PrimitiveWorld> primitives_; ///< empty with CollisionBackend::Fcl
         std::vector<std::unique_ptr<fcl::CollisionObject<double>>> objects_;
         std::unique_ptr<fcl::BroadPhaseCollisionManager<double>> manager_;
     };

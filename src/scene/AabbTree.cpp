@@ -1,0 +1,50 @@
+#include "scene/AabbTree.h"
+
+#include <algorithm>
+#include <numeric>
+
+namespace ctopprm::scene
+{
+    AabbTree::AabbTree(const std::vector<AlignedBox> &boxes) : order_(boxes.size())
+    {
+        std::iota(order_.begin(), order_.end(), 0u);
+        if (boxes.empty())
+            return;
+        nodes_.reserve(2 * boxes.size());
+        nodes_.push_back({boxes.front(), 0, 0});
+        build(boxes, 0, 0, static_cast<std::uint32_t>(boxes.size()));
+    }
+
+    void AabbTree::build(const std::vector<AlignedBox> &boxes, std::uint32_t node, std::uint32_t begin,
+                         std::uint32_t end)
+    {
+        constexpr std::uint32_t leafSize = 4;
+        AlignedBox all = boxes[order_[begin]];
+        AlignedBox centres{all.center(), all.center()};
+        for (std::uint32_t i = begin; i < end; ++i)
+        {
+            const auto &b = boxes[order_[i]];
+            all.min = all.min.cwiseMin(b.min);
+            all.max = all.max.cwiseMax(b.max);
+            centres.min = centres.min.cwiseMin(b.center());
+            centres.max = centres.max.cwiseMax(b.center());
+        }
+        nodes_[node] = {all, begin, end - begin};
+        if (end - begin <= leafSize)
+            return;
+        // Each split halves the range, so the depth stays far below the query's stack of 64.
+        int axis = 0;
+        centres.size().maxCoeff(&axis);
+        const std::uint32_t middle = begin + (end - begin) / 2;
+        std::nth_element(
+            order_.begin() + begin, order_.begin() + middle, order_.begin() + end,
+            [&](std::uint32_t x, std::uint32_t y) { return boxes[x].center()[axis] < boxes[y].center()[axis]; });
+        const auto left = static_cast<std::uint32_t>(nodes_.size());
+        nodes_.push_back({all, 0, 0});
+        nodes_.push_back({all, 0, 0});
+        nodes_[node].first = left;
+        nodes_[node].count = 0;
+        build(boxes, left, begin, middle);
+        build(boxes, left + 1, middle, end);
+    }
+} // namespace ctopprm::scene

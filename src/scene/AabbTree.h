@@ -1,0 +1,60 @@
+#pragma once
+
+#include <ctopprm/scene/Scene.h>
+
+#include <cstdint>
+#include <vector>
+
+namespace ctopprm::scene
+{
+    /// A static bounding-volume hierarchy over axis-aligned boxes: the broad
+    /// phase of the analytic collision back end. Built once (median splits
+    /// along the widest axis of the centres), queried by box overlap.
+    class AabbTree
+    {
+    public:
+        explicit AabbTree(const std::vector<AlignedBox> &boxes);
+
+        /// Calls \p visit(index) for every box that overlaps \p query, until
+        /// it returns false; returns false when it was stopped.
+        template <typename Visit> bool visitOverlapping(const AlignedBox &query, Visit &&visit) const
+        {
+            if (nodes_.empty())
+                return true;
+            std::uint32_t stack[64];
+            std::size_t top = 0;
+            stack[top++] = 0;
+            while (top > 0)
+            {
+                const Node &node = nodes_[stack[--top]];
+                if ((node.bounds.min.array() > query.max.array()).any() ||
+                    (node.bounds.max.array() < query.min.array()).any())
+                    continue;
+                if (node.count > 0)
+                {
+                    for (std::uint32_t i = node.first; i < node.first + node.count; ++i)
+                        if (!visit(order_[i]))
+                            return false;
+                    continue;
+                }
+                stack[top++] = node.first;
+                stack[top++] = node.first + 1;
+            }
+            return true;
+        }
+
+    private:
+        struct Node
+        {
+            AlignedBox bounds;
+            std::uint32_t first; ///< a leaf's first index into order_, an inner node's left child
+            std::uint32_t count; ///< boxes in a leaf, 0 for an inner node
+        };
+
+        /// Fills node \p node with boxes order_[begin, end), splitting it into two adjacent children.
+        void build(const std::vector<AlignedBox> &boxes, std::uint32_t node, std::uint32_t begin, std::uint32_t end);
+
+        std::vector<Node> nodes_;
+        std::vector<std::uint32_t> order_;
+    };
+} // namespace ctopprm::scene

@@ -1,0 +1,135 @@
+#include "scene/PrimitiveDistance.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+namespace ctopprm::scene
+{
+    namespace
+    {
+        /// The closest point of segment a-b to p, as the segment parameter in [0, 1].
+        double closestParameter(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Eigen::Vector3d &p)
+        {
+            const Eigen::Vector3d d = b - a;
+            const double dd = d.squaredNorm();
+            return dd > 0.0 ? std::clamp((p - a).dot(d) / dd, 0.0, 1.0) : 0.0;
+        }
+    } // namespace
+
+    double segmentDistance(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Box &box)
+    {
+        // In the box's frame the squared distance is sum_i max(0, |q_i(t)| - h_i)^2
+        // with q(t) = q0 + t d: each term switches piece where q_i(t) = +-h_i.
+        const Eigen::Vector3d q0 = box.rotation.transpose() * (a - box.center);
+        const Eigen::Vector3d d = box.rotation.transpose() * (b - a);
+        const Eigen::Vector3d h = 0.5 * box.size;
+        std::array<double, 8> cuts{};
+        std::size_t n = 0;
+        cuts[n++] = 0.0;
+        for (int i = 0; i < 3; ++i)
+            if (d[i] != 0.0)
+                for (const double side : {-h[i], h[i]})
+                {
+                    const double t = (side - q0[i]) / d[i];
+                    if (t > 0.0 && t < 1.0)
+                        cuts[n++] = t;
+                }
+        cuts[n++] = 1.0;
+        // At most eight: an insertion sort.
+        for (std::size_t i = 1; i < n; ++i)
+            for (std::size_t j = i; j > 0 && cuts[j - 1] > cuts[j]; --j)
+                std::swap(cuts[j - 1], cuts[j]);
+        double best = std::numeric_limits<double>::infinity();
+        for (std::size_t k = 0; k + 1 < n; ++k)
+        {
+            const double lo = cuts[k];
+            const double hi = cuts[k + 1];
+            const double mid = 0.5 * (lo + hi);
+            // The piece's quadratic A t^2 + B t + C from its active terms (alpha + beta t)^2.
+            double qa = 0.0, qb = 0.0, qc = 0.0;
+            for (int i = 0; i < 3; ++i)
+            {
+                const double at = q0[i] + mid * d[i];
+                if (at <= h[i] && at >= -h[i])
+                    continue;
+                const double alpha = q0[i] - (at > h[i] ? h[i] : -h[i]);
+                qa += d[i] * d[i];
+                qb += 2.0 * alpha * d[i];
+                qc += alpha * alpha;
+            }
+            const double t = qa > 0.0 ? std::clamp(-qb / (2.0 * qa), lo, hi) : lo;
+            best = std::min(best, std::max(0.0, (qa * t + qb) * t + qc));
+        }
+        return std::sqrt(best);
+    }
+
+    double segmentDistance(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Cylinder &cylinder)
+    {
+        auto at = [&](double t) {
+            const Eigen::Vector3d p = a + t * (b - a);
+            const double radial = std::max(0.0, (p.head<2>() - cylinder.center).norm() - cylinder.radius);
+            const double axial = std::max({0.0, cylinder.zMin - p.z(), p.z() - cylinder.zMax});
+            return std::hypot(radial, axial);
+        };
+        const bool withinHeight = std::min(a.z(), b.z()) >= cylinder.zMin && std::max(a.z(), b.z()) <= cylinder.zMax;
+        if (withinHeight)
+        {
+            // Only the distance to the axis matters: closest approach in the plane.
+            const Eigen::Vector3d axisPoint(cylinder.center.x(), cylinder.center.y(), 0.0);
+            Eigen::Vector3d flatA = a, flatB = b;
+            flatA.z() = flatB.z() = 0.0;
+            return at(closestParameter(flatA, flatB, axisPoint));
+        }
+        // The distance to a convex solid is convex along a segment.
+        constexpr double ratio = 0.6180339887498949;
+        double lo = 0.0, hi = 1.0;
+        double x1 = hi - ratio * (hi - lo), x2 = lo + ratio * (hi - lo);
+        double f1 = at(x1), f2 = at(x2);
+        while (hi - lo > 1e-12)
+        {
+            if (f1 <= f2)
+            {
+                hi = x2;
+                x2 = x1;
+                f2 = f1;
+                x1 = hi - ratio * (hi - lo);
+                f1 = at(x1);
+            }
+            else
+            {
+                lo = x1;
+                x1 = x2;
+                f1 = f2;
+                x2 = lo + ratio * (hi - lo);
+                f2 = at(x2);
+            }
+        }
+        return std::min({f1, f2, at(0.0), at(1.0)});
+    }
+
+    double segmentDistance(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Sphere &sphere)
+    {
+        const Eigen::Vector3d p = a + closestParameter(a, b, sphere.center) * (b - a);
+        return std::max(0.0, (p - sphere.center).norm() - sphere.radius);
+    }
+
+    AlignedBox bounds(const Box &box)
+    {
+        const Eigen::Vector3d half = 0.5 * (box.rotation.cwiseAbs() * box.size);
+        return {box.center - half, box.center + half};
+    }
+
+    AlignedBox bounds(const Cylinder &cylinder)
+    {
+        return {{cylinder.center.x() - cylinder.radius, cylinder.center.y() - cylinder.radius, cylinder.zMin},
+                {cylinder.center.x() + cylinder.radius, cylinder.center.y() + cylinder.radius, cylinder.zMax}};
+    }
+
+    AlignedBox bounds(const Sphere &sphere)
+    {
+        const Eigen::Vector3d r = Eigen::Vector3d::Constant(sphere.radius);
+        return {sphere.center - r, sphere.center + r};
+    }
+} // namespace ctopprm::scene

@@ -1,0 +1,44 @@
+#include "scene/PrimitiveWorld.h"
+
+#include "scene/PrimitiveDistance.h"
+
+#include <algorithm>
+#include <limits>
+
+namespace ctopprm::scene
+{
+    PrimitiveWorld::PrimitiveWorld(std::vector<Primitive> primitives)
+        : primitives_(std::move(primitives)), bounds_(boundsOf(primitives_)), tree_(bounds_)
+    {}
+
+    std::vector<AlignedBox> PrimitiveWorld::boundsOf(const std::vector<Primitive> &primitives)
+    {
+        std::vector<AlignedBox> result;
+        result.reserve(primitives.size());
+        for (const auto &p : primitives)
+            result.push_back(std::visit([](const auto &shape) { return bounds(shape); }, p));
+        return result;
+    }
+
+    bool PrimitiveWorld::free(const Eigen::Vector3d &a, const Eigen::Vector3d &b, double radius) const
+    {
+        const Eigen::Vector3d r = Eigen::Vector3d::Constant(radius);
+        const AlignedBox swept{a.cwiseMin(b) - r, a.cwiseMax(b) + r};
+        return tree_.visitOverlapping(swept, [&](std::uint32_t i) {
+            const auto &box = bounds_[i];
+            if ((box.min.array() > swept.max.array()).any() || (box.max.array() < swept.min.array()).any())
+                return true;
+            // Touching counts as a collision, as FCL's does.
+            return std::visit([&](const auto &shape) { return segmentDistance(a, b, shape); }, primitives_[i]) > radius;
+        });
+    }
+
+    double PrimitiveWorld::distance(const Eigen::Vector3d &point) const
+    {
+        double nearest = std::numeric_limits<double>::infinity();
+        for (const auto &p : primitives_)
+            nearest = std::min(nearest,
+                               std::visit([&](const auto &shape) { return segmentDistance(point, point, shape); }, p));
+        return nearest;
+    }
+} // namespace ctopprm::scene

@@ -1,0 +1,42 @@
+#pragma once
+
+#include "scene/AabbTree.h"
+
+#include <ctopprm/scene/Scene.h>
+
+#include <Eigen/Core>
+
+#include <variant>
+#include <vector>
+
+namespace ctopprm::scene
+{
+    /// The analytic collision back end: boxes, cylinders and spheres behind
+    /// a bounding-volume hierarchy, queried with the closed-form distances of
+    /// PrimitiveDistance.h. Meshes are not primitives (CollisionWorld keeps
+    /// them in FCL).
+    class PrimitiveWorld
+    {
+    public:
+        using Primitive = std::variant<Box, Cylinder, Sphere>;
+
+        explicit PrimitiveWorld(std::vector<Primitive> primitives);
+
+        /// True when a sphere of \p radius moving from \p a to \p b (a point
+        /// when they coincide) stays farther than \p radius from every primitive.
+        bool free(const Eigen::Vector3d &a, const Eigen::Vector3d &b, double radius) const;
+
+        /// Distance from \p point to the nearest primitive, 0 inside one,
+        /// +infinity when there is none.
+        double distance(const Eigen::Vector3d &point) const;
+
+        std::size_t size() const { return primitives_.size(); }
+
+    private:
+        static std::vector<AlignedBox> boundsOf(const std::vector<Primitive> &primitives);
+
+        std::vector<Primitive> primitives_;
+        std::vector<AlignedBox> bounds_;
+        AabbTree tree_;
+    };
+} // namespace ctopprm::scene

@@ -1,0 +1,60 @@
+#include "scene/PrimitiveDistance.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+
+using namespace ctopprm::scene;
+using V = Eigen::Vector3d;
+
+TEST(PrimitiveDistance, SegmentToAxisAlignedBoxAtItsClosestApproach)
+{
+    const Box unit{{0, 0, 0}, {2, 2, 2}};                                             // [-1, 1]^3
+    EXPECT_DOUBLE_EQ(segmentDistance(V(3, 0, 0), V(3, 0, 0), unit), 2.0);             // a point off a face
+    EXPECT_DOUBLE_EQ(segmentDistance(V(2, 2, 0), V(2, 2, 0), unit), std::sqrt(2.0));  // off an edge
+    EXPECT_DOUBLE_EQ(segmentDistance(V(2, -5, 0), V(2, 5, 0), unit), 1.0);            // passing a face
+    EXPECT_DOUBLE_EQ(segmentDistance(V(-5, 3, 3), V(5, 3, 3), unit), std::sqrt(8.0)); // passing an edge
+    EXPECT_DOUBLE_EQ(segmentDistance(V(-5, 0, 0), V(5, 0, 0), unit), 0.0);            // through it
+    EXPECT_DOUBLE_EQ(segmentDistance(V(0.5, 0, 0), V(0.5, 0, 0), unit), 0.0);         // inside
+    // Diagonal past an edge, 1 above the top face: closest at the segment's middle, (2, 2, 2) - (1, 1, 1).
+    EXPECT_NEAR(segmentDistance(V(4, 0, 2), V(0, 4, 2), unit), std::sqrt(3.0), 1e-12);
+}
+
+TEST(PrimitiveDistance, SegmentToRotatedBoxInTheBoxFrame)
+{
+    // A 2 x 2 x 2 box turned 45 degrees about z: its corner points along +x at x = sqrt(2).
+    const Box turned{{0, 0, 0}, {2, 2, 2}, Eigen::AngleAxisd(M_PI / 4, V::UnitZ()).toRotationMatrix()};
+    EXPECT_NEAR(segmentDistance(V(3, -1, 0), V(3, 1, 0), turned), 3.0 - std::sqrt(2.0), 1e-12);
+    EXPECT_NEAR(segmentDistance(V(1.5, 0, 0), V(1.5, 0, 0), turned), 1.5 - std::sqrt(2.0), 1e-12);
+}
+
+TEST(PrimitiveDistance, SegmentToVerticalCylinderBesideAndAboveIt)
+{
+    const Cylinder pole{{0, 0}, 0.5, 0, 2};
+    // Planar motion at height 1, passing 2 from the axis: 1.5 from the surface.
+    EXPECT_DOUBLE_EQ(segmentDistance(V(-3, 2, 1), V(3, 2, 1), pole), 1.5);
+    EXPECT_DOUBLE_EQ(segmentDistance(V(-3, 0.2, 1), V(3, 0.2, 1), pole), 0.0);
+    // Above the top cap: straight over the axis, 1 above it.
+    EXPECT_NEAR(segmentDistance(V(-3, 0, 3), V(3, 0, 3), pole), 1.0, 1e-9);
+    // Above and beside: from the rim (0.5, 0, 2) to (2, 0, 4) at the segment's end.
+    EXPECT_NEAR(segmentDistance(V(2, 0, 4), V(2, 0, 6), pole), std::hypot(1.5, 2.0), 1e-9);
+}
+
+TEST(PrimitiveDistance, SegmentToSphere)
+{
+    const Sphere ball{{0, 0, 0}, 1};
+    EXPECT_DOUBLE_EQ(segmentDistance(V(-2, 3, 0), V(2, 3, 0), ball), 2.0);
+    EXPECT_DOUBLE_EQ(segmentDistance(V(2, 0, 0), V(5, 0, 0), ball), 1.0);
+    EXPECT_DOUBLE_EQ(segmentDistance(V(-2, 0, 0), V(2, 0, 0), ball), 0.0);
+}
+
+TEST(PrimitiveDistance, BoundsOfARotatedBoxHoldItsCorners)
+{
+    const Box turned{{1, 2, 3}, {2, 2, 2}, Eigen::AngleAxisd(M_PI / 4, V::UnitZ()).toRotationMatrix()};
+    const auto b = bounds(turned);
+    EXPECT_NEAR(b.max.x(), 1 + std::sqrt(2.0), 1e-12);
+    EXPECT_NEAR(b.min.y(), 2 - std::sqrt(2.0), 1e-12);
+    EXPECT_NEAR(b.max.z(), 4, 1e-12);
+}
