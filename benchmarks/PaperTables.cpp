@@ -59,6 +59,7 @@ namespace
         bool plots{true};
         /// The runs drawn as 3D pages, "QUERY:PLANNER:SEED" (every validator).
         std::vector<std::string> htmlRuns;
+        scene::CollisionBackend collisionBackend{scene::CollisionBackend::Analytic};
     };
 
     struct Experiment
@@ -94,7 +95,7 @@ namespace
                 const Options &options, unsigned int samples = 0)
     {
         const auto &query = e.scene.queries[e.query];
-        auto ss = scene::makeSimpleSetup(e.scene, query, motionCheck(validator));
+        auto ss = scene::makeSimpleSetup(e.scene, query, motionCheck(validator), options.collisionBackend);
         auto planner = makePlanner(plannerName, ss->getSpaceInformation());
         NamedSettings settings = query.settings;
         settings.emplace_back("seed", std::to_string(seed));
@@ -441,10 +442,15 @@ int main(int argc, char **argv)
     app.add_option("--set", overrides, "NAME=VALUE: a setting for every planner that has it (repeatable)");
     bool noPlots = false;
     app.add_flag("--no-plots", noPlots, "skip the PNG figures");
+    std::string backend = "analytic";
+    app.add_option("--collision-backend", backend, "analytic (primitives in closed form) or fcl (everything in FCL)")
+        ->check(CLI::IsMember({"analytic", "fcl"}))
+        ->capture_default_str();
     app.add_option("--html", options.htmlRuns,
                    "QUERY:PLANNER:SEED: also write that run's interactive 3D page to the output folder (repeatable)");
     CLI11_PARSE(app, argc, argv);
     options.plots = !noPlots;
+    options.collisionBackend = backend == "fcl" ? scene::CollisionBackend::Fcl : scene::CollisionBackend::Analytic;
     for (const auto &item : overrides)
     {
         const auto eq = item.find('=');

@@ -20,7 +20,7 @@ namespace ctopprm::scene
         }
     } // namespace
 
-    SceneSpace makeSceneSpace(const Scene &scene, MotionCheck motionCheck)
+    SceneSpace makeSceneSpace(const Scene &scene, MotionCheck motionCheck, CollisionBackend backend)
     {
         const unsigned int dim = scene.dimension();
         auto space = std::make_shared<ompl::base::RealVectorStateSpace>(dim);
@@ -34,7 +34,7 @@ namespace ctopprm::scene
         space->setLongestValidSegmentFraction(std::min(1.0, scene.resolution / space->getMaximumExtent()));
 
         SceneSpace result;
-        result.world = std::make_shared<CollisionWorld>(scene.obstacles);
+        result.world = std::make_shared<CollisionWorld>(scene.obstacles, backend);
         result.position = scene.robotPosition();
         result.si = std::make_shared<ompl::base::SpaceInformation>(space);
         result.si->setStateValidityChecker(
@@ -71,9 +71,10 @@ namespace ctopprm::scene
             checkQuery(scene, q, world);
     }
 
-    ompl::geometric::SimpleSetupPtr makeSimpleSetup(const Scene &scene, const Query &query, MotionCheck motionCheck)
+    ompl::geometric::SimpleSetupPtr makeSimpleSetup(const Scene &scene, const Query &query, MotionCheck motionCheck,
+                                                    CollisionBackend backend)
     {
-        auto space = makeSceneSpace(scene, motionCheck);
+        auto space = makeSceneSpace(scene, motionCheck, backend);
         checkQuery(scene, query, *space.world);
         auto setup = std::make_shared<ompl::geometric::SimpleSetup>(space.si);
         ompl::base::ScopedState<> start(space.si->getStateSpace());

@@ -29,7 +29,8 @@ namespace ctopprm::scene
     /// space's validity-checking resolution is set to the scene's resolution
     /// in metres, so OMPL's own discrete checks and CTopPRM's derived UVD
     /// resolution use the paper's Delta d.
-    SceneSpace makeSceneSpace(const Scene &scene, MotionCheck motionCheck);
+    SceneSpace makeSceneSpace(const Scene &scene, MotionCheck motionCheck,
+                              CollisionBackend backend = CollisionBackend::Analytic);
 
     /// Throws SceneError naming the query field when \p query's start or goal
     /// is closer to an obstacle than the robot radius. \p query must be one of \p scene's.
@@ -42,7 +43,8 @@ namespace ctopprm::scene
     /// a path-length objective that any path satisfies (so OMPL's planners
     /// return their first solution).
     /// Throws SceneError when the query's start or goal is in collision.
-    ompl::geometric::SimpleSetupPtr makeSimpleSetup(const Scene &scene, const Query &query, MotionCheck motionCheck);
+    ompl::geometric::SimpleSetupPtr makeSimpleSetup(const Scene &scene, const Query &query, MotionCheck motionCheck,
+                                                    CollisionBackend backend = CollisionBackend::Analytic);
 
     /// makeSimpleSetup() with the scene's own motion validator.
     ompl::geometric::SimpleSetupPtr makeSimpleSetup(const Scene &scene, const Query &query);
