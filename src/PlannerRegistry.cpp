@@ -98,10 +98,11 @@ namespace ctopprm
 
     void checkSetting(const std::string &name, const std::string &value)
     {
-        const bool known = checkValueFor<CTopPRMSettings>(name, value) |
-                           checkValueFor<BlockingSpheresSettings>(name, value) |
-                           checkValueFor<VisibilityPRMSettings>(name, value);
-        if (!known)
+        // Every table with the name checks the value, so no short circuit.
+        const bool ctopprm = checkValueFor<CTopPRMSettings>(name, value);
+        const bool blockingSpheres = checkValueFor<BlockingSpheresSettings>(name, value);
+        const bool visibility = checkValueFor<VisibilityPRMSettings>(name, value);
+        if (!ctopprm && !blockingSpheres && !visibility)
             throw std::invalid_argument("unknown setting '" + name + "'");
     }
 
