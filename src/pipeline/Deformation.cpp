@@ -35,10 +35,22 @@ namespace ctopprm
         class Chords
         {
         public:
-            Chords(const StateList &a, const StateList &b, double uvdResolution,
+            Chords(const ArcLengthSamples &a, const ArcLengthSamples &b, double uvdResolution,
                    const ompl::base::PlannerTerminationCondition &ptc)
-                : a_(a), b_(b), uvdResolution_(uvdResolution), ptc_(ptc)
+                : a_(a)
+                , b_(b)
+                , uvdResolution_(uvdResolution)
+                , ptc_(ptc)
+                , p_(a.spaceInformation()->allocState())
+                , q_(a.spaceInformation()->allocState())
             {}
+            ~Chords()
+            {
+                a_.spaceInformation()->freeState(p_);
+                a_.spaceInformation()->freeState(q_);
+            }
+            Chords(const Chords &) = delete;
+            Chords &operator=(const Chords &) = delete;
 
             /// Whether chord a[i]-b[j] is free; nothing once ptc has fired.
             std::optional<bool> free(std::size_t i, std::size_t j)
@@ -49,7 +61,9 @@ namespace ctopprm
                     return known->second;
                 if (++count_ % 32 == 0 && ptc_)
                     return std::nullopt;
-                const bool answer = visible(a_[i], b_[j]);
+                a_.state(i, p_);
+                b_.state(j, q_);
+                const bool answer = visible(p_, q_);
                 tested_.emplace(key, answer);
                 return answer;
             }
@@ -84,10 +98,12 @@ namespace ctopprm
                 return valid;
             }
 
-            const StateList &a_;
-            const StateList &b_;
+            const ArcLengthSamples &a_;
+            const ArcLengthSamples &b_;
             double uvdResolution_;
             const ompl::base::PlannerTerminationCondition &ptc_;
+            ompl::base::State *p_; ///< the chord's ends, written for each test
+            ompl::base::State *q_;
             std::map<std::pair<std::size_t, std::size_t>, bool> tested_;
             std::size_t count_{0};
         };
@@ -100,15 +116,10 @@ namespace ctopprm
         // path always plays a, so the answer does not depend on the order.
         if (b.length() > a.length())
             return uvdDeformable(b, a, uvdResolution, ptc);
-        const auto &si = a.getSpaceInformation();
         const double longest = std::max(a.length(), b.length());
         const auto n = std::max<std::size_t>(static_cast<std::size_t>(std::ceil(longest / uvdResolution)) + 1, 2);
-        StateList pa(si);
-        StateList pb(si);
-        sampleByArcLength(a, n, pa, ptc);
-        sampleByArcLength(b, n, pb, ptc);
-        if (ptc)
-            return std::nullopt;
+        const ArcLengthSamples pa(a, n);
+        const ArcLengthSamples pb(b, n);
         Chords chords(pa, pb, uvdResolution, ptc);
 
         bool allFree = true;

@@ -5,47 +5,33 @@
 
 namespace ctopprm
 {
-    StateList::~StateList()
+    ArcLengthSamples::ArcLengthSamples(const ompl::geometric::PathGeometric &path, std::size_t count)
+        : path_(path), cumulative_(path.getStateCount(), 0.0), count_(count)
     {
-        for (auto *s : states_)
-            si_->freeState(s);
-    }
-
-    ompl::base::State *StateList::add()
-    {
-        states_.push_back(si_->allocState());
-        return states_.back();
-    }
-
-    void sampleByArcLength(const ompl::geometric::PathGeometric &path, std::size_t count, StateList &out,
-                           const ompl::base::PlannerTerminationCondition &ptc)
-    {
-        PeriodicCheck stop(ptc);
         const auto &si = path.getSpaceInformation();
-        const auto &space = si->getStateSpace();
-        const std::size_t m = path.getStateCount();
-        std::vector<double> cumulative(m, 0.0);
-        for (std::size_t i = 1; i < m; ++i)
-            cumulative[i] = cumulative[i - 1] + si->distance(path.getState(static_cast<unsigned int>(i - 1)),
-                                                             path.getState(static_cast<unsigned int>(i)));
-        const double total = cumulative.back();
-        std::size_t segment = 0;
-        for (std::size_t k = 0; k < count && !stop.fired(); ++k)
+        for (std::size_t i = 1; i < cumulative_.size(); ++i)
+            cumulative_[i] = cumulative_[i - 1] + si->distance(path.getState(static_cast<unsigned int>(i - 1)),
+                                                               path.getState(static_cast<unsigned int>(i)));
+    }
+
+    void ArcLengthSamples::state(std::size_t k, ompl::base::State *out) const
+    {
+        const auto &si = path_.getSpaceInformation();
+        const std::size_t m = cumulative_.size();
+        if (m == 1)
         {
-            const double at = total * static_cast<double>(k) / static_cast<double>(count - 1);
-            while (segment + 2 < m && cumulative[segment + 1] < at)
-                ++segment;
-            ompl::base::State *s = out.add();
-            if (m == 1)
-            {
-                si->copyState(s, path.getState(0));
-                continue;
-            }
-            const double length = cumulative[segment + 1] - cumulative[segment];
-            const double t = length > 0.0 ? std::clamp((at - cumulative[segment]) / length, 0.0, 1.0) : 0.0;
-            space->interpolate(path.getState(static_cast<unsigned int>(segment)),
-                               path.getState(static_cast<unsigned int>(segment + 1)), t, s);
+            si->copyState(out, path_.getState(0));
+            return;
         }
+        const double at = cumulative_.back() * static_cast<double>(k) / static_cast<double>(count_ - 1);
+        // The segment [cumulative_[s], cumulative_[s + 1]] that holds it.
+        const auto after = std::upper_bound(cumulative_.begin(), cumulative_.end(), at);
+        const auto segment = static_cast<std::size_t>(
+            std::clamp<std::ptrdiff_t>(after - cumulative_.begin() - 1, 0, static_cast<std::ptrdiff_t>(m) - 2));
+        const double length = cumulative_[segment + 1] - cumulative_[segment];
+        const double t = length > 0.0 ? std::clamp((at - cumulative_[segment]) / length, 0.0, 1.0) : 0.0;
+        si->getStateSpace()->interpolate(path_.getState(static_cast<unsigned int>(segment)),
+                                         path_.getState(static_cast<unsigned int>(segment + 1)), t, out);
     }
 
     ompl::geometric::PathGeometric densify(const ompl::geometric::PathGeometric &path, double spacing,

@@ -8,30 +8,25 @@
 
 namespace ctopprm
 {
-    /// States owned together and freed together.
-    class StateList
+    /// The paper's UVD parametrisation of a path: its states at \p count
+    /// evenly spaced arc-length fractions 0, 1/(count-1), ..., 1, computed on
+    /// demand, so a fine resolution costs memory for the path's vertices only.
+    class ArcLengthSamples
     {
     public:
-        explicit StateList(ompl::base::SpaceInformationPtr si) : si_(std::move(si)) {}
-        ~StateList();
-        StateList(const StateList &) = delete;
-        StateList &operator=(const StateList &) = delete;
+        /// \p count >= 2; \p path must outlive this.
+        ArcLengthSamples(const ompl::geometric::PathGeometric &path, std::size_t count);
 
-        ompl::base::State *add();
-        const ompl::base::State *operator[](std::size_t i) const { return states_[i]; }
-        std::size_t size() const { return states_.size(); }
-        const ompl::base::SpaceInformationPtr &spaceInformation() const { return si_; }
+        std::size_t size() const { return count_; }
+        /// Writes sample \p k (< size()) into \p out.
+        void state(std::size_t k, ompl::base::State *out) const;
+        const ompl::base::SpaceInformationPtr &spaceInformation() const { return path_.getSpaceInformation(); }
 
     private:
-        ompl::base::SpaceInformationPtr si_;
-        std::vector<ompl::base::State *> states_;
+        const ompl::geometric::PathGeometric &path_;
+        std::vector<double> cumulative_; ///< arc length at each vertex
+        std::size_t count_;
     };
-
-    /// \p count states at evenly spaced arc-length fractions 0, 1/(count-1), ..., 1
-    /// of \p path (the paper's UVD parametrisation). \p count >= 2. When
-    /// \p ptc fires it stops, with fewer states in \p out.
-    void sampleByArcLength(const ompl::geometric::PathGeometric &path, std::size_t count, StateList &out,
-                           const ompl::base::PlannerTerminationCondition &ptc);
 
     /// \p path with every segment split into pieces no longer than \p spacing;
     /// the original vertices are kept, so each piece lies on a checked motion.

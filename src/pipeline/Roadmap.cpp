@@ -140,6 +140,9 @@ namespace ctopprm
         for (unsigned int batch = settings.samples - 2; !ptc && !shortest; batch = settings.samples)
         {
             builder.grow(batch, ptc);
+            // A search of a large roadmap takes a while: not after the time is up.
+            if (ptc)
+                break;
             shortest = shortestPath(roadmap, roadmap.start(), roadmap.goal());
             if (!shortest)
                 OMPL_DEBUG("roadmap: start and goal not connected with %zu vertices; growing it",
@@ -160,7 +163,7 @@ namespace ctopprm
     bool QueryRoadmap::grow(unsigned int count, const ompl::base::PlannerTerminationCondition &ptc,
                             PlannerStatistics &statistics)
     {
-        if (!builder_ || builder_->grow(count, ptc) == 0)
+        if (!builder_ || builder_->grow(count, ptc) == 0 || ptc)
             return false;
         shortest = ctopprm::shortestPath(roadmap, roadmap.start(), roadmap.goal());
         report(statistics);

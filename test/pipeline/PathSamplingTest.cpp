@@ -9,16 +9,18 @@ using namespace ctopprm;
 TEST(PathSampling, SamplesEvenlyByArcLengthAcrossCorners)
 {
     const auto si = test::planarWorld(5, 5, {});
-    StateList out(si);
-    sampleByArcLength(test::polyline(si, {{0, 0}, {2, 0}, {2, 2}}), 5, out,
-                      ompl::base::plannerNonTerminatingCondition());
-    ASSERT_EQ(out.size(), 5u);
+    const auto path = test::polyline(si, {{0, 0}, {2, 0}, {2, 2}});
+    const ArcLengthSamples samples(path, 5);
+    ASSERT_EQ(samples.size(), 5u);
     const std::vector<std::pair<double, double>> expected{{0, 0}, {1, 0}, {2, 0}, {2, 1}, {2, 2}};
+    ompl::base::State *s = si->allocState();
     for (std::size_t i = 0; i < 5; ++i)
     {
-        EXPECT_NEAR(test::xy(out[i]).first, expected[i].first, 1e-12) << i;
-        EXPECT_NEAR(test::xy(out[i]).second, expected[i].second, 1e-12) << i;
+        samples.state(i, s);
+        EXPECT_NEAR(test::xy(s).first, expected[i].first, 1e-12) << i;
+        EXPECT_NEAR(test::xy(s).second, expected[i].second, 1e-12) << i;
     }
+    si->freeState(s);
 }
 
 TEST(PathSampling, DensifyKeepsTheVerticesAndSplitsEachSegment)
