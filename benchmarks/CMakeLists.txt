@@ -22,6 +22,10 @@ target_include_directories(ctopprm_stage_benchmarks PRIVATE ${PROJECT_SOURCE_DIR
 target_compile_definitions(ctopprm_stage_benchmarks PRIVATE CTOPPRM_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 target_link_libraries(ctopprm_stage_benchmarks PRIVATE ctopprm_scene Boost::graph benchmark::benchmark)
 
-foreach(target ctopprm_paper_tables ctopprm_ompl_benchmark ctopprm_stage_benchmarks)
+add_executable(ctopprm_soak Soak.cpp)
+target_compile_definitions(ctopprm_soak PRIVATE CTOPPRM_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
+target_link_libraries(ctopprm_soak PRIVATE ctopprm_scene CLI11::CLI11)
+
+foreach(target ctopprm_paper_tables ctopprm_ompl_benchmark ctopprm_stage_benchmarks ctopprm_soak)
   target_compile_options(${target} PRIVATE ${warnings})
 endforeach()

@@ -11,6 +11,8 @@
 
 #include <ompl/base/PlannerData.h>
 
+#include <limits>
+
 namespace ctopprm
 {
     /// What one solve built, kept for getPlannerData().
@@ -35,6 +37,13 @@ namespace ctopprm
     {
         run_ = std::make_unique<Run>(si_, context.start, context.goal);
         return run_->build(context.sampler, roadmapSettings(settings_), context.ptc, context.statistics);
+    }
+
+    unsigned int CTopPRM::passLimit() const
+    {
+        if (settings_.anytime == 0)
+            return 1;
+        return settings_.maxRounds == 0 ? std::numeric_limits<unsigned int>::max() : settings_.maxRounds;
     }
 
     bool CTopPRM::growRoadmap(const SolveContext &context)

@@ -241,7 +241,7 @@ namespace ctopprm
         auto classes = firstClasses(std::move(raw), std::move(fallback), context.uvdResolution, ptc);
         statistics_.set(Statistic::rounds, 1);
         publish(classes, false);
-        if (anytime())
+        if (passLimit() > 1)
         {
             for (const auto &path : classes)
                 reportNewClass(path);
@@ -275,7 +275,7 @@ namespace ctopprm
                                          std::vector<ompl::geometric::PathGeometric> &classes)
     {
         const auto &ptc = context.ptc;
-        while (!ptc)
+        while (!ptc && statistics_[Statistic::rounds] < passLimit())
         {
             {
                 StageTimer timer(statistics_, roadmapStage);
@@ -333,9 +333,9 @@ namespace ctopprm
             pdef_->addSolutionPath(std::make_shared<ompl::geometric::PathGeometric>(p), false, 0.0, getName());
     }
 
-    bool MultiPathPlanner::anytime() const
+    unsigned int MultiPathPlanner::passLimit() const
     {
-        return false;
+        return 1;
     }
 
     bool MultiPathPlanner::growRoadmap(const SolveContext &)

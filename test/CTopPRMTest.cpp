@@ -16,6 +16,7 @@
 #include <gtest/gtest.h>
 
 #include <functional>
+#include <map>
 #include <set>
 
 using namespace ctopprm;
@@ -147,6 +148,90 @@ TEST(CTopPRM, AnytimeRoundsFindMoreClassesWithTimeAndReportEachNewOne)
         expectDistinctValidPaths(*ss, 3.0);
     }
     EXPECT_GT(anytime, onePass);
+}
+
+namespace
+{
+    //  y
+    //  8 +-----||------||-----+   two walls: A at x = 4 with gaps at y = 1.5
+    //    |     ||      ||     |   and 6.5, B at x = 8 with gaps at 1.5, 4 and
+    //  4 S     ||            G    6.5: six classes, the longest 1.22x the
+    //    |             ||     |   shortest
+    //  0 +-----||------||-----+ x
+    //    0      4       8     12
+    og::SimpleSetupPtr staggeredWalls(const CTopPRMSettings &settings)
+    {
+        auto ss = std::make_shared<og::SimpleSetup>(test::planarWorld(12, 8,
+                                                                      {{3.9, 0, 4.1, 1.2},
+                                                                       {3.9, 1.8, 4.1, 6.2},
+                                                                       {3.9, 6.8, 4.1, 8},
+                                                                       {7.9, 0, 8.1, 1.2},
+                                                                       {7.9, 1.8, 8.1, 3.7},
+                                                                       {7.9, 4.3, 8.1, 6.2},
+                                                                       {7.9, 6.8, 8.1, 8}},
+                                                                      0.01));
+        const auto ends = test::polyline(ss->getSpaceInformation(), {{1, 4}, {11, 4}});
+        ob::ScopedState<> start(ss->getStateSpace(), ends.getState(0));
+        ob::ScopedState<> goal(ss->getStateSpace(), ends.getState(1));
+        ss->setStartAndGoalStates(start, goal);
+        auto planner = std::make_shared<CTopPRM>(ss->getSpaceInformation());
+        planner->setSettings(settings);
+        ss->setPlanner(planner);
+        return ss;
+    }
+
+    /// The gaps a path crosses walls A and B through, "A<i> B<j>", or "" when it crosses either more than once.
+    std::string gapsPassed(const og::PathGeometric &path)
+    {
+        std::string label;
+        for (const double wall : {4.0, 8.0})
+        {
+            int crossings = 0;
+            double y = 0;
+            for (unsigned int i = 0; i + 1 < path.getStateCount(); ++i)
+            {
+                const auto [x0, y0] = test::xy(path.getState(i));
+                const auto [x1, y1] = test::xy(path.getState(i + 1));
+                if ((x0 - wall) * (x1 - wall) < 0 || (x1 == wall && x0 != wall))
+                {
+                    ++crossings;
+                    y = y0 + (y1 - y0) * (wall - x0) / (x1 - x0);
+                }
+            }
+            if (crossings != 1)
+                return "";
+            label += (wall == 4.0 ? "A" : " B") + std::to_string(y < 2.5 ? 0 : y < 5.5 ? 1 : 2);
+        }
+        return label;
+    }
+} // namespace
+
+TEST(CTopPRM, FindsEverySixClassesOfStaggeredWallsInAnytimeRounds)
+{
+    // A fixed number of rounds: the same paths for a seed whatever the machine.
+    CTopPRMSettings settings;
+    settings.kappaS = 1.3;
+    settings.uvdResolution = 0.1;
+    settings.samples = 200;
+    settings.maxRawPaths = 100;
+    settings.anytime = 1;
+    settings.maxRounds = 5;
+    std::map<std::string, int> found;
+    const int seeds = 20;
+    for (unsigned int seed = 1; seed <= seeds; ++seed)
+    {
+        settings.seed = seed;
+        auto ss = staggeredWalls(settings);
+        ASSERT_EQ(ss->solve(60.0), ob::PlannerStatus::EXACT_SOLUTION);
+        EXPECT_EQ(dynamic_cast<const CTopPRM &>(*ss->getPlanner()).statistics()[Statistic::rounds], 5.0);
+        std::set<std::string> labels;
+        for (const auto &p : solutions(*ss))
+            labels.insert(gapsPassed(p));
+        for (const auto &label : labels)
+            ++found[label];
+    }
+    for (const auto *label : {"A0 B0", "A0 B1", "A0 B2", "A2 B0", "A2 B1", "A2 B2"})
+        EXPECT_GE(found[label], 19) << label << " found in " << found[label] << " of " << seeds << " seeds";
 }
 
 TEST(CTopPRM, SameSeedGivesTheSamePathsBitForBit)

@@ -56,7 +56,7 @@ namespace ctopprm
         std::vector<ompl::geometric::PathGeometric> findRawPaths(const SolveContext &context) override;
         std::optional<ompl::geometric::PathGeometric> roadmapPath() const override;
         void releaseRun() override;
-        bool anytime() const override { return settings_.anytime == 1; }
+        unsigned int passLimit() const override;
         bool growRoadmap(const SolveContext &context) override;
 
     private:

@@ -36,8 +36,12 @@ namespace ctopprm
         /// classes into the solutions (each new class is reported through the
         /// ProblemDefinition's intermediate-solution callback), so the classes
         /// found grow with the time given. Runs then repeat for a seed only
-        /// as far as the same number of rounds fits in the time.
+        /// as far as the same number of rounds fits in the time (max_rounds
+        /// makes them repeat whatever the time, given enough).
         unsigned int anytime{0};
+        /// Anytime planning stops after this many passes, the first included;
+        /// 0: no limit but the termination condition.
+        unsigned int maxRounds{0};
 
         /// Throws std::invalid_argument naming the first field out of range,
         /// or min_clusters above max_clusters.
@@ -54,6 +58,7 @@ namespace ctopprm
             visit(SettingField<S, double>{"kappa_p", &S::kappaP, 1, 100, "1.:0.1:5."});
             visit(SettingField<S, unsigned int>{"max_raw_paths", &S::maxRawPaths, 1, 1e6, "10:10:100000"});
             visit(SettingField<S, unsigned int>{"anytime", &S::anytime, 0, 1, "0:1:1"});
+            visit(SettingField<S, unsigned int>{"max_rounds", &S::maxRounds, 0, 1e6, "0:1:100"});
         }
     };
 } // namespace ctopprm

@@ -91,11 +91,11 @@ namespace ctopprm
         virtual void prepareSearch(const SolveContext &context);
         /// The candidate paths, start to goal, before filtering.
         virtual std::vector<ompl::geometric::PathGeometric> findRawPaths(const SolveContext &context) = 0;
-        /// Whether to plan anytime: after the first pass, rounds of
-        /// growRoadmap() -> prepareSearch() -> findRawPaths() -> filtering,
-        /// each merging its classes into the solutions, while time is left.
-        /// False by default (the paper's one pass).
-        virtual bool anytime() const;
+        /// The most passes of a solve, the first included. Beyond one, the
+        /// solve plans anytime: rounds of growRoadmap() -> prepareSearch() ->
+        /// findRawPaths() -> filtering, each merging its classes into the
+        /// solutions, while time is left. One by default (the paper's one pass).
+        virtual unsigned int passLimit() const;
         /// Grows the roadmap of this solve for another anytime round; false
         /// (the default) when the planner cannot, which ends the rounds.
         virtual bool growRoadmap(const SolveContext &context);
