@@ -114,13 +114,15 @@ namespace
         settings.maxRawPaths = 50;
         settings.uvdResolution = 0.05;
         settings.anytime = anytime;
+        // Rounds, not time, bound the anytime runs: the same on any machine.
+        settings.maxRounds = 5;
         planner->setSettings(settings);
         ss->setPlanner(planner);
         return ss;
     }
 } // namespace
 
-TEST(CTopPRM, AnytimeRoundsFindMoreClassesWithTimeAndReportEachNewOne)
+TEST(CTopPRM, AnytimeRoundsFindMoreClassesAndReportEachNewOne)
 {
     std::size_t onePass = 0, anytime = 0;
     for (unsigned int seed = 1; seed <= 4; ++seed)
@@ -138,10 +140,10 @@ TEST(CTopPRM, AnytimeRoundsFindMoreClassesWithTimeAndReportEachNewOne)
                 EXPECT_GE(states.size(), 2u);
                 ++reported;
             });
-        ASSERT_EQ(ss->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
+        ASSERT_EQ(ss->solve(60.0), ob::PlannerStatus::EXACT_SOLUTION);
         const auto &statistics = dynamic_cast<const CTopPRM &>(*ss->getPlanner()).statistics();
-        EXPECT_GT(statistics[Statistic::rounds], 1.0);
-        EXPECT_GT(statistics[Statistic::roadmapVertices], 40.0);
+        EXPECT_EQ(statistics[Statistic::rounds], 5.0);
+        EXPECT_EQ(statistics[Statistic::roadmapVertices], 5 * 40.0) << "each round adds samples vertices";
         const auto count = ss->getProblemDefinition()->getSolutionCount();
         anytime += count;
         EXPECT_GE(reported, count) << "every class returned was reported when it appeared";
