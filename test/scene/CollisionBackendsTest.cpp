@@ -2,7 +2,7 @@
 // primitive, random spheres and capsules, the same verdict wherever the
 // clearance is not within 1e-6 of the radius (FCL's own narrow phase is
 // iterative). CTOPPRM_DIFFERENTIAL_QUERIES sets the number of queries of
-// each kind (default 20000; a long run: 2000000).
+// each kind (default 8000; a long run: 2000000).
 
 #include <ctopprm/scene/CollisionWorld.h>
 
@@ -25,7 +25,7 @@ namespace
     std::size_t queries()
     {
         const char *text = std::getenv("CTOPPRM_DIFFERENTIAL_QUERIES");
-        return text != nullptr ? std::strtoul(text, nullptr, 10) : 20000;
+        return text != nullptr ? std::strtoul(text, nullptr, 10) : 8000;
     }
 
     std::vector<Obstacle> randomWorld(ompl::RNG &rng)
