@@ -45,7 +45,10 @@ namespace
                     applySettings(*p, query.settings, OtherSettings::skip);
                     applySettings(*p, {{"seed", "1"}}, OtherSettings::refuse);
                     ss->setPlanner(p);
-                    ss->solve(60.0);
+                    // A limit no run reaches, sanitizers and a busy machine
+                    // included: a run cut short by time is not a seed's paths.
+                    EXPECT_EQ(ss->solve(3600.0), ompl::base::PlannerStatus::EXACT_SOLUTION)
+                        << planner << " " << scene.name << " " << query.name;
                     std::ostringstream lengths;
                     lengths << std::fixed << std::setprecision(9);
                     for (const auto &s : ss->getProblemDefinition()->getSolutions())
