@@ -40,7 +40,7 @@ namespace ctopprm
                 : a_(a)
                 , b_(b)
                 , uvdResolution_(uvdResolution)
-                , ptc_(ptc)
+                , stop_(ptc, 32)
                 , p_(a.spaceInformation()->allocState())
                 , q_(a.spaceInformation()->allocState())
             {}
@@ -59,7 +59,7 @@ namespace ctopprm
                 const auto known = tested_.find(key);
                 if (known != tested_.end())
                     return known->second;
-                if (++count_ % 32 == 0 && ptc_)
+                if (stop_.fired())
                     return std::nullopt;
                 a_.state(i, p_);
                 b_.state(j, q_);
@@ -101,11 +101,10 @@ namespace ctopprm
             const ArcLengthSamples &a_;
             const ArcLengthSamples &b_;
             double uvdResolution_;
-            const ompl::base::PlannerTerminationCondition &ptc_;
+            PeriodicCheck stop_;   ///< a chord is cheap: ptc is asked every 32
             ompl::base::State *p_; ///< the chord's ends, written for each test
             ompl::base::State *q_;
             std::map<std::pair<std::size_t, std::size_t>, bool> tested_;
-            std::size_t count_{0};
         };
     } // namespace
 

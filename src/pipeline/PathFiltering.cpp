@@ -8,23 +8,6 @@
 
 namespace ctopprm
 {
-    namespace
-    {
-        void sortByLength(std::vector<ompl::geometric::PathGeometric> &paths)
-        {
-            std::stable_sort(paths.begin(), paths.end(),
-                             [](const auto &a, const auto &b) { return a.length() < b.length(); });
-        }
-
-        std::vector<ompl::geometric::PathGeometric> finishMerge(std::vector<ompl::geometric::PathGeometric> paths,
-                                                                double kappaS)
-        {
-            sortByLength(paths);
-            pruneLong(paths, kappaS);
-            return paths;
-        }
-    } // namespace
-
     void pruneLong(std::vector<ompl::geometric::PathGeometric> &paths, double kappaS)
     {
         if (paths.empty())
@@ -37,33 +20,62 @@ namespace ctopprm
             paths.end());
     }
 
+    namespace
+    {
+        struct Candidate
+        {
+            ompl::geometric::PathGeometric path;
+            bool earlier; ///< two earlier classes were told apart by the round that kept them
+            bool known;   ///< of a class kept before this round
+        };
+
+        /// The candidates shortest first, each kept unless it is deformable
+        /// into one kept before it; a kept candidate becomes known when a
+        /// known one is deformable into it. Once ptc fires it stops, with the
+        /// candidates kept so far.
+        std::vector<Candidate> distinctShortestFirst(std::vector<Candidate> candidates, double uvdResolution,
+                                                     const ompl::base::PlannerTerminationCondition &ptc,
+                                                     PlannerStatistics &statistics)
+        {
+            std::stable_sort(candidates.begin(), candidates.end(),
+                             [](const auto &x, const auto &y) { return x.path.length() < y.path.length(); });
+            std::vector<Candidate> kept;
+            for (auto &candidate : candidates)
+            {
+                std::optional<std::size_t> sameClass;
+                for (std::size_t k = 0; k < kept.size() && !sameClass; ++k)
+                {
+                    if (candidate.earlier && kept[k].earlier)
+                        continue;
+                    const auto deformable = uvdDeformable(candidate.path, kept[k].path, uvdResolution, ptc);
+                    statistics.add(Statistic::uvdChecks, 1);
+                    if (!deformable)
+                        break;
+                    if (*deformable)
+                        sameClass = k;
+                }
+                if (ptc)
+                    break;
+                if (sameClass)
+                    kept[*sameClass].known = kept[*sameClass].known || candidate.known;
+                else
+                    kept.push_back(std::move(candidate));
+            }
+            return kept;
+        }
+    } // namespace
+
     std::vector<ompl::geometric::PathGeometric> keepDistinct(std::vector<ompl::geometric::PathGeometric> paths,
                                                              double uvdResolution,
                                                              const ompl::base::PlannerTerminationCondition &ptc,
                                                              PlannerStatistics &statistics)
     {
-        sortByLength(paths);
+        std::vector<Candidate> candidates;
+        for (auto &p : paths)
+            candidates.push_back({std::move(p), false, false});
         std::vector<ompl::geometric::PathGeometric> kept;
-        for (auto &candidate : paths)
-        {
-            bool distinct = true;
-            for (const auto &k : kept)
-            {
-                const auto deformable = uvdDeformable(candidate, k, uvdResolution, ptc);
-                statistics.add(Statistic::uvdChecks, 1);
-                if (!deformable)
-                    return kept;
-                if (*deformable)
-                {
-                    distinct = false;
-                    break;
-                }
-            }
-            if (ptc)
-                break;
-            if (distinct)
-                kept.push_back(std::move(candidate));
-        }
+        for (auto &k : distinctShortestFirst(std::move(candidates), uvdResolution, ptc, statistics))
+            kept.push_back(std::move(k.path));
         return kept;
     }
 
@@ -73,46 +85,15 @@ namespace ctopprm
                  const ompl::base::PlannerTerminationCondition &ptc, PlannerStatistics &statistics,
                  const std::function<void(const ompl::geometric::PathGeometric &)> &onNewClass)
     {
-        // keepDistinct() over both lists, shortest first, so the result is
-        // pairwise distinct; a path is of a known class when it is an earlier
-        // one or an earlier one was deformable into it.
-        struct Candidate
-        {
-            ompl::geometric::PathGeometric path;
-            bool earlier; ///< one of kept
-            bool known;   ///< of a class kept before this round
-        };
         std::vector<Candidate> candidates;
         for (const auto &p : kept)
             candidates.push_back({p, true, true});
         for (auto &p : found)
             candidates.push_back({std::move(p), false, false});
-        std::stable_sort(candidates.begin(), candidates.end(),
-                         [](const auto &x, const auto &y) { return x.path.length() < y.path.length(); });
-        std::vector<Candidate> merged;
-        for (auto &candidate : candidates)
-        {
-            std::optional<std::size_t> sameClass;
-            for (std::size_t k = 0; k < merged.size() && !sameClass; ++k)
-            {
-                // Two earlier classes were told apart by the round that kept them.
-                if (candidate.earlier && merged[k].earlier)
-                    continue;
-                const auto deformable = uvdDeformable(candidate.path, merged[k].path, settings.uvdResolution, ptc);
-                statistics.add(Statistic::uvdChecks, 1);
-                if (!deformable)
-                    break;
-                if (*deformable)
-                    sameClass = k;
-            }
-            // Unfinished, the round adds nothing.
-            if (ptc)
-                return kept;
-            if (sameClass)
-                merged[*sameClass].known = merged[*sameClass].known || candidate.known;
-            else
-                merged.push_back(std::move(candidate));
-        }
+        auto merged = distinctShortestFirst(std::move(candidates), settings.uvdResolution, ptc, statistics);
+        // Unfinished, the round adds nothing.
+        if (ptc)
+            return kept;
         std::vector<ompl::geometric::PathGeometric> result;
         for (auto &m : merged)
         {
@@ -120,7 +101,9 @@ namespace ctopprm
                 onNewClass(m.path);
             result.push_back(std::move(m.path));
         }
-        return finishMerge(std::move(result), settings.kappaS);
+        // Kept shortest first already.
+        pruneLong(result, settings.kappaS);
+        return result;
     }
 
     std::vector<ompl::geometric::PathGeometric> filterPaths(std::vector<ompl::geometric::PathGeometric> paths,

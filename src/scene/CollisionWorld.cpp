@@ -183,33 +183,30 @@ namespace ctopprm::scene
 
     bool CollisionWorld::sphereFree(const Eigen::Vector3d &center, double radius) const
     {
-        if (insideSolidMesh(center))
-            return false;
-        if (primitives_ && !primitives_->free(center, center, radius))
-            return false;
-        if (objects_.empty())
-            return true;
-        fcl::CollisionObjectd query(std::make_shared<fcl::Sphered>(radius), translation(center));
-        query.computeAABB();
-        return !collides(*manager_, query);
+        return capsuleFree(center, center, radius);
     }
 
     bool CollisionWorld::capsuleFree(const Eigen::Vector3d &a, const Eigen::Vector3d &b, double radius) const
     {
         // A segment that touches no surface is inside a solid mesh all along or not at all.
-        if (insideSolidMesh(a) || insideSolidMesh(b))
+        if (insideSolidMesh(a) || (b != a && insideSolidMesh(b)))
             return false;
-        const Eigen::Vector3d axis = b - a;
-        const double length = axis.norm();
-        if (length < 1e-12)
-            return sphereFree(a, radius);
         if (primitives_ && !primitives_->free(a, b, radius))
             return false;
         if (objects_.empty())
             return true;
+        const Eigen::Vector3d axis = b - a;
+        const double length = axis.norm();
         Transform tf = translation(0.5 * (a + b));
-        tf.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis).toRotationMatrix();
-        fcl::CollisionObjectd query(std::make_shared<fcl::Capsuled>(radius, length), tf);
+        std::shared_ptr<fcl::CollisionGeometryd> shape;
+        if (length < 1e-12)
+            shape = std::make_shared<fcl::Sphered>(radius);
+        else
+        {
+            shape = std::make_shared<fcl::Capsuled>(radius, length);
+            tf.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis).toRotationMatrix();
+        }
+        fcl::CollisionObjectd query(shape, tf);
         query.computeAABB();
         return !collides(*manager_, query);
     }
