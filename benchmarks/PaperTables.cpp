@@ -124,7 +124,7 @@ namespace
         if (multi != nullptr && !e.scene.classes.empty())
             multi->setPathsObserver(funnel.observer());
         const auto began = ompl::time::now();
-        const auto status = ss->solve(options.timeLimit);
+        const auto status = ss->solve(ompl::base::timedPlannerTerminationCondition(options.timeLimit));
         run.ms = 1000.0 * ompl::time::seconds(ompl::time::now() - began);
         run.status = status.asString();
         if (multi != nullptr)

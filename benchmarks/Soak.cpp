@@ -41,7 +41,7 @@ namespace
         applySettings(*planner, settings, OtherSettings::refuse);
         ss->setPlanner(planner);
         const auto began = ompl::time::now();
-        ss->solve(limit);
+        ss->solve(ompl::base::timedPlannerTerminationCondition(limit));
         return ompl::time::seconds(ompl::time::now() - began);
     }
 } // namespace

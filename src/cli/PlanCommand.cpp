@@ -91,7 +91,7 @@ namespace ctopprm::cli
         setup->setPlanner(planner);
         setup->setup();
 
-        const auto status = setup->solve(options.timeLimit);
+        const auto status = setup->solve(ompl::base::timedPlannerTerminationCondition(options.timeLimit));
         PlanResult result;
         result.planner = planner->getName();
         result.status = status.asString();

@@ -10,25 +10,6 @@
 
 namespace ctopprm
 {
-    std::vector<std::size_t> coarseToFineOrder(std::size_t n)
-    {
-        std::vector<std::size_t> order;
-        if (n == 0)
-            return order;
-        std::vector<bool> queued(n, false);
-        std::size_t step = 1;
-        while (step * 2 < n)
-            step *= 2;
-        for (; step >= 1; step /= 2)
-            for (std::size_t k = 0; k < n; k += step)
-                if (!queued[k])
-                {
-                    queued[k] = true;
-                    order.push_back(k);
-                }
-        return order;
-    }
-
     namespace
     {
         /// The chords between the samples of two paths, each tested once.
@@ -63,8 +44,9 @@ namespace ctopprm
                     return std::nullopt;
                 a_.state(i, p_);
                 b_.state(j, q_);
-                const bool answer = visible(p_, q_);
-                tested_.emplace(key, answer);
+                const auto answer = visible(p_, q_);
+                if (answer)
+                    tested_.emplace(key, *answer);
                 return answer;
             }
 
@@ -73,7 +55,7 @@ namespace ctopprm
             /// the check, whatever the validity of its ends: a path and a copy
             /// of it are one class), a free motion, or one whose points every
             /// uvdResolution are valid.
-            bool visible(const ompl::base::State *p, const ompl::base::State *q) const
+            std::optional<bool> visible(const ompl::base::State *p, const ompl::base::State *q)
             {
                 const auto &si = *a_.spaceInformation();
                 const double length = si.distance(p, q);
@@ -83,19 +65,22 @@ namespace ctopprm
                     return true;
                 const auto pieces = static_cast<std::size_t>(std::ceil(length / uvdResolution_));
                 ompl::base::State *between = si.allocState();
-                bool valid = true;
-                for (const std::size_t k : coarseToFineOrder(pieces + 1))
-                {
-                    si.getStateSpace()->interpolate(p, q, static_cast<double>(k) / static_cast<double>(pieces),
-                                                    between);
-                    if (!countedIsValid(si, between))
+                bool interrupted = false;
+                bool blocked = false;
+                forEachCoarseToFine(pieces + 1, [&](std::size_t k) {
+                    interrupted = stop_.fired();
+                    if (!interrupted)
                     {
-                        valid = false;
-                        break;
+                        si.getStateSpace()->interpolate(p, q, static_cast<double>(k) / static_cast<double>(pieces),
+                                                        between);
+                        blocked = !countedIsValid(si, between);
                     }
-                }
+                    return !interrupted && !blocked;
+                });
                 si.freeState(between);
-                return valid;
+                if (interrupted)
+                    return std::nullopt;
+                return !blocked;
             }
 
             const ArcLengthSamples &a_;
@@ -121,20 +106,13 @@ namespace ctopprm
         const ArcLengthSamples pb(b, n);
         Chords chords(pa, pb, uvdResolution, ptc);
 
-        bool allFree = true;
-        for (const std::size_t k : coarseToFineOrder(n))
-        {
-            const auto free = chords.free(k, k);
-            if (!free)
-                return std::nullopt;
-            if (!*free)
-            {
-                allFree = false;
-                break;
-            }
-        }
-        if (allFree)
-            return true;
+        std::optional<bool> allFree = true;
+        forEachCoarseToFine(n, [&](std::size_t k) {
+            allFree = chords.free(k, k);
+            return allFree == true;
+        });
+        if (allFree != false)
+            return allFree;
 
         // A monotone walk from (0, 0) to (n-1, n-1): the diagonal step first,
         // then the step that brings the two back towards equal fractions.

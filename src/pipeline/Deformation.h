@@ -40,8 +40,26 @@ namespace ctopprm
     std::optional<bool> uvdDeformable(const ompl::geometric::PathGeometric &a, const ompl::geometric::PathGeometric &b,
                                       double uvdResolution, const ompl::base::PlannerTerminationCondition &ptc);
 
-    /// The order in which uvdDeformable() tests the fractions 0..n-1: every
-    /// 2^k-th index for decreasing k, each index once, so a blocked region is
-    /// met after a few tests whatever its place along the paths.
-    std::vector<std::size_t> coarseToFineOrder(std::size_t n);
+    /// Calls \p visit(k) for the fractions k = 0..n-1 in the order in which
+    /// uvdDeformable() tests them: every 2^j-th index for decreasing j, each
+    /// index once, so a blocked region is met after a few tests whatever its
+    /// place along the paths. Stops when \p visit returns false; returns
+    /// whether every index was visited. Needs no memory, so a chord of a
+    /// million points costs only the points tested.
+    template <typename Visit> bool forEachCoarseToFine(std::size_t n, Visit &&visit)
+    {
+        if (n == 0)
+            return true;
+        std::size_t top = 1;
+        while (top * 2 < n)
+            top *= 2;
+        for (std::size_t k = 0; k < n; k += top)
+            if (!visit(k))
+                return false;
+        for (std::size_t step = top / 2; step >= 1; step /= 2)
+            for (std::size_t k = step; k < n; k += 2 * step)
+                if (!visit(k))
+                    return false;
+        return true;
+    }
 } // namespace ctopprm

@@ -34,31 +34,34 @@ namespace ctopprm
                                          path_.getState(static_cast<unsigned int>(segment + 1)), t, out);
     }
 
-    ompl::geometric::PathGeometric densify(const ompl::geometric::PathGeometric &path, double spacing,
-                                           const ompl::base::PlannerTerminationCondition &ptc)
+    DensePoints::DensePoints(const ompl::geometric::PathGeometric &path, double spacing) : path_(path)
     {
-        PeriodicCheck stop(ptc);
         const auto &si = path.getSpaceInformation();
-        ompl::geometric::PathGeometric dense(si);
         if (path.getStateCount() == 0)
-            return dense;
-        dense.append(path.getState(0));
-        ompl::base::State *between = si->allocState();
+            return;
+        first_.push_back(0);
         for (unsigned int i = 0; i + 1 < path.getStateCount(); ++i)
         {
-            const auto *a = path.getState(i);
-            const auto *b = path.getState(i + 1);
-            const auto pieces = static_cast<unsigned int>(std::max(1.0, std::ceil(si->distance(a, b) / spacing)));
-            for (unsigned int j = 1; j < pieces; ++j)
-            {
-                if (stop.fired())
-                    break;
-                si->getStateSpace()->interpolate(a, b, static_cast<double>(j) / pieces, between);
-                dense.append(between);
-            }
-            dense.append(b);
+            const double pieces =
+                std::max(1.0, std::ceil(si->distance(path.getState(i), path.getState(i + 1)) / spacing));
+            first_.push_back(first_.back() + static_cast<std::size_t>(pieces));
         }
-        si->freeState(between);
-        return dense;
+    }
+
+    void DensePoints::state(std::size_t k, ompl::base::State *out) const
+    {
+        const auto &si = path_.getSpaceInformation();
+        // The last vertex at or before k.
+        const auto vertex =
+            static_cast<std::size_t>(std::upper_bound(first_.begin(), first_.end(), k) - first_.begin()) - 1;
+        if (first_[vertex] == k)
+        {
+            si->copyState(out, path_.getState(static_cast<unsigned int>(vertex)));
+            return;
+        }
+        const auto pieces = static_cast<double>(first_[vertex + 1] - first_[vertex]);
+        si->getStateSpace()->interpolate(path_.getState(static_cast<unsigned int>(vertex)),
+                                         path_.getState(static_cast<unsigned int>(vertex + 1)),
+                                         static_cast<double>(k - first_[vertex]) / pieces, out);
     }
 } // namespace ctopprm

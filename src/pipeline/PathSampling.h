@@ -28,15 +28,28 @@ namespace ctopprm
         std::size_t count_;
     };
 
-    /// \p path with every segment split into pieces no longer than \p spacing;
-    /// the original vertices are kept, so each piece lies on a checked motion.
-    /// The interior points are not checked: a discrete motion validator may
-    /// have passed a motion that grazes an obstacle between its checks, so a
-    /// caller that keeps one must check it (the shortening keeps only points
-    /// that ended a checked motion). When \p ptc fires it stops, with the
-    /// points so far.
-    ompl::geometric::PathGeometric densify(const ompl::geometric::PathGeometric &path, double spacing,
-                                           const ompl::base::PlannerTerminationCondition &ptc);
+    /// \p path with every segment split into pieces no longer than \p spacing,
+    /// computed on demand (a path densified at a fine resolution would be
+    /// hundreds of thousands of states to allocate and free). The original
+    /// vertices are points of it, so each piece lies on a checked motion. The
+    /// interior points are not checked: a discrete motion validator may have
+    /// passed a motion that grazes an obstacle between its checks, so a caller
+    /// that keeps one must check it (the shortening keeps only points that
+    /// ended a checked motion).
+    class DensePoints
+    {
+    public:
+        /// \p spacing > 0; \p path must outlive this.
+        DensePoints(const ompl::geometric::PathGeometric &path, double spacing);
+
+        std::size_t size() const { return first_.empty() ? 0 : first_.back() + 1; }
+        /// Writes point \p k (< size()) into \p out.
+        void state(std::size_t k, ompl::base::State *out) const;
+
+    private:
+        const ompl::geometric::PathGeometric &path_;
+        std::vector<std::size_t> first_; ///< the index of each vertex among the points
+    };
 
     /// Whether \p ptc has fired, asked every \p period calls (a loop of
     /// cheap steps would spend more on the question than on the work).

@@ -16,34 +16,43 @@ namespace ctopprm
                                             const ompl::base::PlannerTerminationCondition &ptc)
         {
             const auto &si = path.getSpaceInformation();
-            const auto dense = densify(path, uvdResolution, ptc);
-            if (ptc)
-                return path;
-            const std::size_t m = dense.getStateCount();
+            const DensePoints dense(path, uvdResolution);
+            const std::size_t m = dense.size();
             ompl::geometric::PathGeometric result(si);
             if (m == 0)
                 return result;
-            auto at = [&dense](std::size_t i) { return dense.getState(static_cast<unsigned int>(i)); };
+            ompl::base::State *anchorState = si->allocState();
+            ompl::base::State *next = si->allocState();
             std::size_t anchor = 0;
-            result.append(at(0));
-            while (anchor + 1 < m)
+            dense.state(0, anchorState);
+            result.append(anchorState);
+            bool complete = true;
+            while (complete && anchor + 1 < m)
             {
                 std::size_t reach = anchor;
-                while (reach + 1 < m && !ptc && countedCheckMotion(*si, at(anchor), at(reach + 1)))
+                while (reach + 1 < m && !ptc)
+                {
+                    dense.state(reach + 1, next);
+                    if (!countedCheckMotion(*si, anchorState, next))
+                        break;
                     ++reach;
+                }
                 // The dense points past the anchor were never checked: an
-                // interrupted pass keeps the path it was given.
-                if (ptc)
-                    return path;
-                // Nothing reachable happens only where a discrete motion
-                // validator passed a motion that it rejects piecewise; the
-                // pass then keeps the path it was given.
-                if (reach == anchor)
-                    return path;
-                result.append(at(reach));
-                anchor = reach;
+                // interrupted pass keeps the path it was given. Nothing
+                // reachable happens only where a discrete motion validator
+                // passed a motion that it rejects piecewise; the pass then
+                // keeps the path it was given too.
+                complete = !ptc && reach > anchor;
+                if (complete)
+                {
+                    dense.state(reach, anchorState);
+                    result.append(anchorState);
+                    anchor = reach;
+                }
             }
-            return result;
+            si->freeState(anchorState);
+            si->freeState(next);
+            return complete ? result : path;
         }
     } // namespace
 

@@ -34,6 +34,17 @@ namespace ctopprm
         return boost::add_vertex(RoadmapVertex{si_->cloneState(state)}, graph_);
     }
 
+    void Roadmap::reserve(std::size_t count)
+    {
+        // Boost.Graph offers no reserve; m_vertices is the public vertex
+        // vector of its vecS graphs. Capacity at least doubles, so growing in
+        // many small batches moves each vertex O(1) times.
+        auto &vertices = graph_.m_vertices;
+        const std::size_t needed = vertices.size() + count;
+        if (needed > vertices.capacity())
+            vertices.reserve(std::max(needed, 2 * vertices.capacity()));
+    }
+
     void Roadmap::addEdge(Vertex u, Vertex v)
     {
         boost::add_edge(u, v, RoadmapEdge{si_->distance(state(u), state(v))}, graph_);
@@ -90,6 +101,7 @@ namespace ctopprm
         const Vertex first = roadmap_.vertexCount();
         ompl::base::State *candidate = si->allocState();
         auto budget = static_cast<unsigned long long>(count) * settings_.samplingAttempts;
+        roadmap_.reserve(count);
         while (roadmap_.vertexCount() - first < count && sampleValid(sampler_, *si, candidate, budget, ptc))
             neighbours_->index.add(roadmap_.addVertex(candidate));
         si->freeState(candidate);

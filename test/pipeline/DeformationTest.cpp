@@ -48,13 +48,27 @@ TEST(Deformation, PathsOnTheSameSideAreDeformable)
     EXPECT_EQ(uvdDeformable(low, low, 0.05, never), true);
 }
 
+namespace
+{
+    std::vector<std::size_t> coarseToFineOrder(std::size_t n)
+    {
+        std::vector<std::size_t> order;
+        EXPECT_TRUE(forEachCoarseToFine(n, [&](std::size_t k) {
+            order.push_back(k);
+            return true;
+        }));
+        return order;
+    }
+} // namespace
+
 TEST(Deformation, CoarseToFineOrderVisitsEveryIndexOnceEndsFirst)
 {
-    for (std::size_t n : {1u, 2u, 3u, 7u, 8u, 9u, 100u})
+    for (std::size_t n : {0u, 1u, 2u, 3u, 7u, 8u, 9u, 100u})
     {
         auto order = coarseToFineOrder(n);
         ASSERT_EQ(order.size(), n);
-        EXPECT_EQ(order.front(), 0u);
+        if (n > 0)
+            EXPECT_EQ(order.front(), 0u);
         std::sort(order.begin(), order.end());
         for (std::size_t i = 0; i < n; ++i)
             EXPECT_EQ(order[i], i);
@@ -62,6 +76,16 @@ TEST(Deformation, CoarseToFineOrderVisitsEveryIndexOnceEndsFirst)
     // For 9 fractions: the ends and the middle first, then the quarters.
     const std::vector<std::size_t> nine{0, 8, 4, 2, 6, 1, 3, 5, 7};
     EXPECT_EQ(coarseToFineOrder(9), nine);
+}
+
+TEST(Deformation, CoarseToFineOrderStopsWhenTheVisitSaysSo)
+{
+    std::vector<std::size_t> visited;
+    EXPECT_FALSE(forEachCoarseToFine(9, [&](std::size_t k) {
+        visited.push_back(k);
+        return k != 4;
+    }));
+    EXPECT_EQ(visited, (std::vector<std::size_t>{0, 8, 4}));
 }
 
 //  Two taut paths round the same corner C of a block, one a little longer:

@@ -23,15 +23,32 @@ TEST(PathSampling, SamplesEvenlyByArcLengthAcrossCorners)
     si->freeState(s);
 }
 
-TEST(PathSampling, DensifyKeepsTheVerticesAndSplitsEachSegment)
+TEST(PathSampling, DensePointsKeepTheVerticesAndSplitEachSegment)
 {
     const auto si = test::planarWorld(5, 5, {});
-    const auto dense =
-        densify(test::polyline(si, {{0, 0}, {1, 0}, {1, 0.5}}), 0.3, ompl::base::plannerNonTerminatingCondition());
+    const auto path = test::polyline(si, {{0, 0}, {1, 0}, {1, 0.5}});
+    const DensePoints dense(path, 0.3);
     // ceil(1 / 0.3) = 4 pieces, then ceil(0.5 / 0.3) = 2.
-    ASSERT_EQ(dense.getStateCount(), 7u);
-    EXPECT_EQ(test::xy(dense.getState(1)), std::make_pair(0.25, 0.0));
-    EXPECT_EQ(test::xy(dense.getState(4)), std::make_pair(1.0, 0.0));
-    EXPECT_EQ(test::xy(dense.getState(5)), std::make_pair(1.0, 0.25));
-    EXPECT_EQ(test::xy(dense.getState(6)), std::make_pair(1.0, 0.5));
+    ASSERT_EQ(dense.size(), 7u);
+    const std::vector<std::pair<double, double>> expected{{0, 0},   {0.25, 0},   {0.5, 0},  {0.75, 0},
+                                                          {1.0, 0}, {1.0, 0.25}, {1.0, 0.5}};
+    auto *s = si->allocState();
+    for (std::size_t k = 0; k < dense.size(); ++k)
+    {
+        dense.state(k, s);
+        EXPECT_EQ(test::xy(s), expected[k]) << k;
+    }
+    si->freeState(s);
+}
+
+TEST(PathSampling, DensePointsOfAPathOfOneStateAreThatState)
+{
+    const auto si = test::planarWorld(5, 5, {});
+    const auto path = test::polyline(si, {{2, 3}});
+    const DensePoints dense(path, 0.3);
+    ASSERT_EQ(dense.size(), 1u);
+    auto *s = si->allocState();
+    dense.state(0, s);
+    EXPECT_EQ(test::xy(s), std::make_pair(2.0, 3.0));
+    si->freeState(s);
 }
