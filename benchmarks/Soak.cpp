@@ -32,11 +32,12 @@ namespace
         return static_cast<double>(resident) * static_cast<double>(sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
     }
 
-    /// Seconds one CTopPRM solve of \p query took with \p settings and \p limit.
-    double solve(const scene::Scene &scene, const scene::Query &query, const NamedSettings &settings, double limit)
+    /// Seconds one solve of \p query by \p plannerName took with \p settings and \p limit.
+    double solve(const std::string &plannerName, const scene::Scene &scene, const scene::Query &query,
+                 const NamedSettings &settings, double limit)
     {
         auto ss = scene::makeSimpleSetup(scene, query);
-        auto planner = makePlanner("CTopPRM", ss->getSpaceInformation());
+        auto planner = makePlanner(plannerName, ss->getSpaceInformation());
         applySettings(*planner, query.settings, OtherSettings::skip);
         applySettings(*planner, settings, OtherSettings::refuse);
         ss->setPlanner(planner);
@@ -65,29 +66,35 @@ int main(int argc, char **argv)
                   << "| solves | resident MiB |\n|---|---|\n";
         for (unsigned int i = 1; i <= solves; ++i)
         {
-            solve(scene, query, {{"seed", std::to_string(i)}}, 10.0);
+            solve("CTopPRM", scene, query, {{"seed", std::to_string(i)}}, 10.0);
             if (i == 1 || i % std::max(1u, solves / 6) == 0)
                 std::cout << "| " << i << " | " << std::fixed << std::setprecision(1) << residentMiB() << " |\n";
         }
         std::cout << "\n## Termination: how far past the limit a solve returns (ms)\n\n"
-                  << "| case | limit s | median over | max over |\n|---|---|---|---|\n";
+                  << "| planner | case | limit s | median over | max over |\n|---|---|---|---|---|\n";
         const std::vector<std::pair<std::string, NamedSettings>> cases{
             {"samples=1000000", {{"samples", "1000000"}}},
             {"uvd_resolution=1e-4", {{"uvd_resolution", "1e-4"}}},
             {"anytime=1", {{"anytime", "1"}}}};
-        for (const auto &[name, settings] : cases)
-            for (const double limit : {0.1, 1.0})
+        for (const std::string plannerName : {"CTopPRM", "RAPTOR", "BlockingSpheres", "P-D-PRM"})
+            for (const auto &[name, settings] : cases)
             {
-                std::vector<double> over;
-                for (unsigned int run = 1; run <= limitedRuns; ++run)
+                // Only CTopPRM has anytime rounds.
+                if (plannerName != "CTopPRM" && settings.front().first == "anytime")
+                    continue;
+                for (const double limit : {0.1, 1.0})
                 {
-                    NamedSettings seeded = settings;
-                    seeded.emplace_back("seed", std::to_string(run));
-                    over.push_back(1000.0 * (solve(scene, query, seeded, limit) - limit));
+                    std::vector<double> over;
+                    for (unsigned int run = 1; run <= limitedRuns; ++run)
+                    {
+                        NamedSettings seeded = settings;
+                        seeded.emplace_back("seed", std::to_string(run));
+                        over.push_back(1000.0 * (solve(plannerName, scene, query, seeded, limit) - limit));
+                    }
+                    std::sort(over.begin(), over.end());
+                    std::cout << "| " << plannerName << " | " << name << " | " << limit << " | " << std::setprecision(1)
+                              << over[over.size() / 2] << " | " << over.back() << " |\n";
                 }
-                std::sort(over.begin(), over.end());
-                std::cout << "| " << name << " | " << limit << " | " << std::setprecision(1) << over[over.size() / 2]
-                          << " | " << over.back() << " |\n";
             }
     }
     catch (const std::exception &e)

@@ -162,6 +162,11 @@ namespace ctopprm
             goal->sampleGoal(goal_);
             haveGoal = valid(goal_);
         }
+        if (!haveGoal && ptc)
+        {
+            OMPL_INFORM("%s: the time ran out before a goal state was sampled", getName().c_str());
+            return ompl::base::PlannerStatus::TIMEOUT;
+        }
         if (!haveGoal)
         {
             OMPL_ERROR("%s: no valid goal state", getName().c_str());

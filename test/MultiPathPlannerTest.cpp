@@ -5,6 +5,8 @@
 #include "TestWorlds.h"
 
 #include <ompl/base/MotionValidator.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Exception.h>
 #include <ompl/util/Time.h>
 
@@ -12,6 +14,8 @@
 
 #include <cmath>
 #include <functional>
+#include <limits>
+#include <tuple>
 
 using namespace ctopprm;
 namespace ob = ompl::base;
@@ -233,5 +237,69 @@ TEST(MultiPathPlanner, EveryPlannerFillsEveryStatisticItRegisters)
         const auto &statistics = dynamic_cast<const MultiPathPlanner &>(*p).statistics();
         EXPECT_EQ(statistics[Statistic::distinctPaths],
                   static_cast<double>(ss->getProblemDefinition()->getSolutionCount()));
+    }
+}
+
+namespace
+{
+    /// Fires from its \p fireAt-th question on; counts the questions.
+    struct CountingTermination
+    {
+        explicit CountingTermination(std::size_t fireAt) : fireAt_(fireAt) {}
+        ob::PlannerTerminationCondition condition()
+        {
+            return ob::PlannerTerminationCondition([this] { return ++asked_ >= fireAt_; });
+        }
+        std::size_t asked() const { return asked_; }
+
+    private:
+        std::size_t fireAt_;
+        std::size_t asked_{0};
+    };
+} // namespace
+
+// Every stage has its own way out when the time is up; a condition that
+// fires at its k-th question, for k spread over a whole solve, takes each
+// of them without depending on the machine's speed.
+TEST(MultiPathPlanner, EveryPlannerStopsCleanlyWhereverTheTerminationConditionFires)
+{
+    const std::vector<std::pair<std::string, NamedSettings>> runs{{"CTopPRM", {}},
+                                                                  {"CTopPRM", {{"anytime", "1"}, {"max_rounds", "3"}}},
+                                                                  {"RAPTOR", {}},
+                                                                  {"BlockingSpheres", {}},
+                                                                  {"P-D-PRM", {}}};
+    for (const auto &[name, extra] : runs)
+    {
+        SCOPED_TRACE(name + (extra.empty() ? "" : " anytime"));
+        auto solveUntil = [&, &name = name, &extra = extra](std::size_t fireAt) {
+            auto ss = test::blockProblem();
+            auto p = makePlanner(name, ss->getSpaceInformation());
+            applySettings(*p, {{"seed", "4"}, {"samples", "200"}, {"uvd_resolution", "0.05"}}, OtherSettings::refuse);
+            applySettings(*p, extra, OtherSettings::refuse);
+            ss->setPlanner(p);
+            CountingTermination termination(fireAt);
+            const auto status = ss->solve(termination.condition());
+            return std::make_tuple(ss, status, termination.asked());
+        };
+        const auto [whole, wholeStatus, questions] = solveUntil(std::numeric_limits<std::size_t>::max());
+        ASSERT_EQ(wholeStatus, ob::PlannerStatus::EXACT_SOLUTION);
+        ASSERT_GT(questions, 100u);
+        for (std::size_t fireAt = 1; fireAt < questions; fireAt = fireAt * 5 / 4 + 1)
+        {
+            SCOPED_TRACE("fires at question " + std::to_string(fireAt) + " of " + std::to_string(questions));
+            const auto [ss, status, asked] = solveUntil(fireAt);
+            ASSERT_TRUE(status == ob::PlannerStatus::EXACT_SOLUTION || status == ob::PlannerStatus::TIMEOUT);
+            const auto &pdef = *ss->getProblemDefinition();
+            EXPECT_EQ(status == ob::PlannerStatus::EXACT_SOLUTION, pdef.getSolutionCount() > 0);
+            const auto si = ss->getSpaceInformation();
+            for (const auto &solution : pdef.getSolutions())
+            {
+                const auto &path = *solution.path_->as<ompl::geometric::PathGeometric>();
+                EXPECT_TRUE(path.check());
+                EXPECT_TRUE(si->equalStates(path.getState(0), pdef.getStartState(0)));
+                EXPECT_TRUE(
+                    pdef.getGoal()->isSatisfied(path.getState(static_cast<unsigned int>(path.getStateCount() - 1))));
+            }
+        }
     }
 }

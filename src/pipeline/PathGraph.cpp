@@ -1,5 +1,8 @@
 #include "pipeline/PathGraph.h"
 
+#include <stdexcept>
+#include <string>
+
 namespace ctopprm
 {
     namespace
@@ -87,6 +90,11 @@ namespace ctopprm
     std::vector<GraphPath> findSimplePaths(const PathGraph &graph, double maxLength, std::size_t maxPaths,
                                            const ompl::base::PlannerTerminationCondition &ptc)
     {
+        const auto vertices = boost::num_vertices(graph.graph);
+        if (graph.start >= vertices || graph.goal >= vertices)
+            throw std::invalid_argument("findSimplePaths: start " + std::to_string(graph.start) + " or goal " +
+                                        std::to_string(graph.goal) + " is not one of the graph's " +
+                                        std::to_string(vertices) + " vertices");
         return Search(graph, maxLength, maxPaths, ptc).run(graph.start);
     }
 

@@ -129,3 +129,9 @@ TEST(PathGraph, AssemblesEdgePathsReversingThoseStoredBackwards)
     EXPECT_EQ(test::xy(path.getState(2)), std::make_pair(5.0, 1.0));
     EXPECT_EQ(test::xy(path.getState(3)), std::make_pair(5.0, 5.0));
 }
+
+TEST(PathGraph, RefusesAGraphWithoutItsStartAndGoal)
+{
+    const PathGraph empty;
+    EXPECT_THROW(findSimplePaths(empty, 10.0, 10, ompl::base::plannerNonTerminatingCondition()), std::invalid_argument);
+}
