@@ -5,14 +5,20 @@
 #include "pipeline/PathSampling.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
-#include <map>
+#include <limits>
 
 namespace ctopprm
 {
     namespace
     {
-        /// The chords between the samples of two paths, each tested once.
+        /// The chords between the samples of two paths. The diagonal's answers
+        /// are kept (the walk meets again those the first pass tested); of
+        /// the others only the last few: a monotone walk asks for a chord
+        /// only from two consecutive positions. So each chord is tested once,
+        /// in memory of the order of the sample count, freed in one piece
+        /// (a map of every chord of a fine check took 10 ms to free).
         class Chords
         {
         public:
@@ -24,6 +30,7 @@ namespace ctopprm
                 , stop_(ptc, 32)
                 , p_(a.spaceInformation()->allocState())
                 , q_(a.spaceInformation()->allocState())
+                , diagonal_(a.size(), unknown)
             {}
             ~Chords()
             {
@@ -36,17 +43,23 @@ namespace ctopprm
             /// Whether chord a[i]-b[j] is free; nothing once ptc has fired.
             std::optional<bool> free(std::size_t i, std::size_t j)
             {
-                const auto key = std::make_pair(i, j);
-                const auto known = tested_.find(key);
-                if (known != tested_.end())
-                    return known->second;
+                if (i == j && diagonal_[i] != unknown)
+                    return diagonal_[i] == freeChord;
+                for (const auto &r : recent_)
+                    if (r.i == i && r.j == j)
+                        return r.free;
                 if (stop_.fired())
                     return std::nullopt;
                 a_.state(i, p_);
                 b_.state(j, q_);
                 const auto answer = visible(p_, q_);
-                if (answer)
-                    tested_.emplace(key, *answer);
+                if (answer && i == j)
+                    diagonal_[i] = *answer ? freeChord : blockedChord;
+                else if (answer)
+                {
+                    recent_[next_] = {i, j, *answer};
+                    next_ = (next_ + 1) % recent_.size();
+                }
                 return answer;
             }
 
@@ -89,7 +102,18 @@ namespace ctopprm
             PeriodicCheck stop_;   ///< a chord is cheap: ptc is asked every 32
             ompl::base::State *p_; ///< the chord's ends, written for each test
             ompl::base::State *q_;
-            std::map<std::pair<std::size_t, std::size_t>, bool> tested_;
+            static constexpr signed char unknown = -1;
+            static constexpr signed char blockedChord = 0;
+            static constexpr signed char freeChord = 1;
+            std::vector<signed char> diagonal_;
+            struct Tested
+            {
+                std::size_t i{std::numeric_limits<std::size_t>::max()};
+                std::size_t j{std::numeric_limits<std::size_t>::max()};
+                bool free{false};
+            };
+            std::array<Tested, 6> recent_{}; ///< the last off-diagonal answers, a ring
+            std::size_t next_{0};
         };
     } // namespace
 
@@ -121,21 +145,11 @@ namespace ctopprm
         std::size_t j = 0;
         while (i + 1 < n || j + 1 < n)
         {
-            std::vector<std::pair<std::size_t, std::size_t>> steps;
-            if (i + 1 < n && j + 1 < n)
-                steps.emplace_back(i + 1, j + 1);
             const std::pair<std::size_t, std::size_t> advanceA{i + 1, j};
             const std::pair<std::size_t, std::size_t> advanceB{i, j + 1};
-            if (i <= j)
-            {
-                steps.push_back(advanceA);
-                steps.push_back(advanceB);
-            }
-            else
-            {
-                steps.push_back(advanceB);
-                steps.push_back(advanceA);
-            }
+            // Past the last sample of either, the diagonal step is skipped as out of range.
+            const std::array<std::pair<std::size_t, std::size_t>, 3> steps{
+                std::make_pair(i + 1, j + 1), i <= j ? advanceA : advanceB, i <= j ? advanceB : advanceA};
             bool moved = false;
             for (const auto &[ni, nj] : steps)
             {
