@@ -57,7 +57,7 @@ namespace
             start = point(scene.defaultQuery().start);
             goal = point(scene.defaultQuery().goal);
             roadmap = build(1);
-            shortest = shortestPath(*roadmap, roadmap->start(), roadmap->goal());
+            shortest = shortestPath(*roadmap, roadmap->start(), roadmap->goal(), never);
             paths = std::make_unique<ConnectionPaths>(*roadmap, resolution, statistics);
             clustering = refineClusters(*roadmap, *paths, refinementSettings(settings), never);
             graph =

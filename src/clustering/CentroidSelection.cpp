@@ -88,7 +88,7 @@ namespace ctopprm
                               const ompl::base::PlannerTerminationCondition &ptc)
     {
         const auto &graph = roadmap.graph();
-        Clustering clustering = clusterRoadmap(graph, {roadmap.start(), roadmap.goal()});
+        Clustering clustering = clusterRoadmap(graph, {roadmap.start(), roadmap.goal()}, ptc);
         // An unfinished answer splits nothing; the loop then ends on ptc.
         const auto connectionDeformable = [&](const Connection &c) {
             return paths.deformable(clustering, c, ptc).value_or(true);
@@ -111,7 +111,7 @@ namespace ctopprm
                 centroid = chooseLongestConnectionCentroid(connections, clustering);
             if (!centroid || ptc)
                 break;
-            addCentroid(graph, clustering, *centroid);
+            addCentroid(graph, clustering, *centroid, ptc);
         }
         return clustering;
     }

@@ -1,5 +1,7 @@
 #include "clustering/Clustering.h"
 
+#include "pipeline/PathSampling.h"
+
 #include <algorithm>
 #include <functional>
 #include <limits>
@@ -17,9 +19,11 @@ namespace ctopprm
         /// Dijkstra over the seeds already in \p heap. An entry whose distance is
         /// no longer its vertex's is stale and skipped, so a vertex pushed twice
         /// is settled once, at its final distance.
-        void settle(const RoadmapGraph &graph, Clustering &c, Heap &heap)
+        void settle(const RoadmapGraph &graph, Clustering &c, Heap &heap,
+                    const ompl::base::PlannerTerminationCondition &ptc)
         {
-            while (!heap.empty())
+            PeriodicCheck stop(ptc, 256);
+            while (!heap.empty() && !stop.fired())
             {
                 const auto [d, u] = heap.top();
                 heap.pop();
@@ -50,7 +54,8 @@ namespace ctopprm
         }
     } // namespace
 
-    Clustering clusterRoadmap(const RoadmapGraph &graph, const std::vector<Vertex> &centroids)
+    Clustering clusterRoadmap(const RoadmapGraph &graph, const std::vector<Vertex> &centroids,
+                              const ompl::base::PlannerTerminationCondition &ptc)
     {
         const std::size_t n = boost::num_vertices(graph);
         Clustering c;
@@ -62,15 +67,16 @@ namespace ctopprm
         Heap heap;
         for (Vertex centroid : centroids)
             seed(c, centroid, heap);
-        settle(graph, c, heap);
+        settle(graph, c, heap, ptc);
         return c;
     }
 
-    void addCentroid(const RoadmapGraph &graph, Clustering &clustering, Vertex centroid)
+    void addCentroid(const RoadmapGraph &graph, Clustering &clustering, Vertex centroid,
+                     const ompl::base::PlannerTerminationCondition &ptc)
     {
         Heap heap;
         seed(clustering, centroid, heap);
-        settle(graph, clustering, heap);
+        settle(graph, clustering, heap, ptc);
     }
 
     std::vector<Connection> findConnections(const RoadmapGraph &graph, const Clustering &c,

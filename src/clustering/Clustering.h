@@ -2,6 +2,8 @@
 
 #include "pipeline/Roadmap.h"
 
+#include <ompl/base/PlannerTerminationCondition.h>
+
 #include <functional>
 #include <vector>
 
@@ -23,13 +25,17 @@ namespace ctopprm
     };
 
     /// One multi-source Dijkstra from all \p centroids at once, O(E log V).
-    Clustering clusterRoadmap(const RoadmapGraph &graph, const std::vector<Vertex> &centroids);
+    /// When \p ptc fires it stops: the vertices not yet settled may be
+    /// unreached or in a cluster that is not their nearest.
+    Clustering clusterRoadmap(const RoadmapGraph &graph, const std::vector<Vertex> &centroids,
+                              const ompl::base::PlannerTerminationCondition &ptc);
 
     /// Makes \p centroid the centroid of a new cluster and updates \p clustering
     /// in place: a Dijkstra from the new centroid that visits only the vertices
     /// it comes nearer to, with the same result as clusterRoadmap() on all
-    /// centroids (exact distance ties aside).
-    void addCentroid(const RoadmapGraph &graph, Clustering &clustering, Vertex centroid);
+    /// centroids (exact distance ties aside). Stops as clusterRoadmap() does.
+    void addCentroid(const RoadmapGraph &graph, Clustering &clustering, Vertex centroid,
+                     const ompl::base::PlannerTerminationCondition &ptc);
 
     /// A roadmap edge (u, v) that joins cluster a (of u) to cluster b (of v), a < b.
     struct ClusterBridge

@@ -13,7 +13,7 @@ namespace ctopprm
         std::vector<BlockedPath> found;
         while (found.size() < maxPaths && !ptc)
         {
-            auto path = shortestPath(roadmap, roadmap.start(), roadmap.goal(), &blocked);
+            auto path = shortestPath(roadmap, roadmap.start(), roadmap.goal(), ptc, &blocked);
             if (!path || path->vertices.size() < 3)
             {
                 if (path)
@@ -52,8 +52,8 @@ namespace ctopprm
             if (at == v.end() - 1)
                 continue;
             const Vertex next = *(at + 1);
-            const auto head = shortestPath(roadmap, roadmap.start(), centre, &blocked);
-            const auto tail = shortestPath(roadmap, next, roadmap.goal(), &blocked);
+            const auto head = shortestPath(roadmap, roadmap.start(), centre, ptc, &blocked);
+            const auto tail = shortestPath(roadmap, next, roadmap.goal(), ptc, &blocked);
             if (!head || !tail)
                 continue;
             RoadmapPath joined = *head;

@@ -1,6 +1,7 @@
 #include "pipeline/Roadmap.h"
 
 #include "pipeline/CheckCounts.h"
+#include "pipeline/PathSampling.h"
 
 #include "pipeline/SeededSampler.h"
 
@@ -50,7 +51,29 @@ namespace ctopprm
         boost::add_edge(u, v, RoadmapEdge{si_->distance(state(u), state(v))}, graph_);
     }
 
+    namespace
+    {
+        struct SearchInterrupted
+        {};
+
+        /// Ends a Dijkstra by exception, Boost.Graph's way to stop a search early.
+        class StopOnTermination : public boost::default_dijkstra_visitor
+        {
+        public:
+            explicit StopOnTermination(PeriodicCheck &stop) : stop_(&stop) {}
+            template <typename V, typename G> void examine_vertex(V, const G &)
+            {
+                if (stop_->fired())
+                    throw SearchInterrupted{};
+            }
+
+        private:
+            PeriodicCheck *stop_;
+        };
+    } // namespace
+
     std::optional<RoadmapPath> shortestPath(const Roadmap &roadmap, Vertex from, Vertex to,
+                                            const ompl::base::PlannerTerminationCondition &ptc,
                                             const std::vector<bool> *blocked)
     {
         const auto &g = roadmap.graph();
@@ -63,8 +86,19 @@ namespace ctopprm
                            ? std::numeric_limits<double>::infinity()
                            : g[e].length;
             });
-        boost::dijkstra_shortest_paths(
-            g, from, boost::predecessor_map(parent.data()).distance_map(distance.data()).weight_map(weight));
+        PeriodicCheck stop(ptc, 256);
+        try
+        {
+            boost::dijkstra_shortest_paths(g, from,
+                                           boost::predecessor_map(parent.data())
+                                               .distance_map(distance.data())
+                                               .weight_map(weight)
+                                               .visitor(StopOnTermination(stop)));
+        }
+        catch (const SearchInterrupted &)
+        {
+            return std::nullopt;
+        }
         if (to != from && parent[to] == to)
             return std::nullopt;
         RoadmapPath path;
@@ -155,7 +189,7 @@ namespace ctopprm
             // A search of a large roadmap takes a while: not after the time is up.
             if (ptc)
                 break;
-            shortest = shortestPath(roadmap, roadmap.start(), roadmap.goal());
+            shortest = shortestPath(roadmap, roadmap.start(), roadmap.goal(), ptc);
             if (!shortest)
                 OMPL_DEBUG("roadmap: start and goal not connected with %zu vertices; growing it",
                            roadmap.vertexCount());
@@ -175,10 +209,16 @@ namespace ctopprm
     bool QueryRoadmap::grow(unsigned int count, const ompl::base::PlannerTerminationCondition &ptc,
                             PlannerStatistics &statistics)
     {
-        if (!builder_ || builder_->grow(count, ptc) == 0 || ptc)
+        if (!builder_ || builder_->grow(count, ptc) == 0)
             return false;
-        shortest = ctopprm::shortestPath(roadmap, roadmap.start(), roadmap.goal());
         report(statistics);
+        if (ptc)
+            return false;
+        auto path = ctopprm::shortestPath(roadmap, roadmap.start(), roadmap.goal(), ptc);
+        // Interrupted, it says nothing of the grown roadmap: keep the last one.
+        if (ptc)
+            return false;
+        shortest = std::move(path);
         return true;
     }
 

@@ -73,8 +73,10 @@ namespace ctopprm
         std::vector<Vertex> vertices;
         double length{0.0};
     };
-    /// Vertices marked in \p blocked (when given) are left out, \p from and \p to excepted.
+    /// Vertices marked in \p blocked (when given) are left out, \p from and \p to
+    /// excepted. Nothing when they are not connected or when \p ptc fired first.
     std::optional<RoadmapPath> shortestPath(const Roadmap &roadmap, Vertex from, Vertex to,
+                                            const ompl::base::PlannerTerminationCondition &ptc,
                                             const std::vector<bool> *blocked = nullptr);
 
     /// The states of \p path as an OMPL path.

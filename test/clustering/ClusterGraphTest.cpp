@@ -11,7 +11,8 @@ TEST(ClusterGraph, JoinsTouchingClustersByTheirShortestConnection)
 {
     const auto never = ompl::base::plannerNonTerminatingCondition();
     test::DiamondRoadmap w;
-    const auto clustering = clusterRoadmap(w.roadmap->graph(), {w.roadmap->start(), w.roadmap->goal()});
+    const auto clustering = clusterRoadmap(w.roadmap->graph(), {w.roadmap->start(), w.roadmap->goal()},
+                                           ompl::base::plannerNonTerminatingCondition());
     PlannerStatistics statistics;
     ConnectionPaths paths(*w.roadmap, 0.05, statistics);
     const auto graph =
@@ -33,7 +34,8 @@ TEST(ClusterGraph, StartAndGoalAreTheClustersOfTheRoadmapsStartAndGoal)
     const auto never = ompl::base::plannerNonTerminatingCondition();
     test::DiamondRoadmap w;
     // Seeded goal first, so the goal's cluster is 0.
-    const auto clustering = clusterRoadmap(w.roadmap->graph(), {w.roadmap->goal(), w.roadmap->start()});
+    const auto clustering = clusterRoadmap(w.roadmap->graph(), {w.roadmap->goal(), w.roadmap->start()},
+                                           ompl::base::plannerNonTerminatingCondition());
     PlannerStatistics statistics;
     ConnectionPaths paths(*w.roadmap, 0.05, statistics);
     const auto graph =

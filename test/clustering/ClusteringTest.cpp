@@ -66,7 +66,7 @@ TEST(Clustering, AssignsEachVertexToNearestCentroid)
     for (unsigned int seed = 1; seed <= 5; ++seed)
     {
         const auto g = randomGraph(200, 600, seed);
-        const auto c = clusterRoadmap(g, {0, 1, 57, 123});
+        const auto c = clusterRoadmap(g, {0, 1, 57, 123}, ompl::base::plannerNonTerminatingCondition());
         expectNearestCentroid(g, c);
     }
 }
@@ -76,10 +76,10 @@ TEST(Clustering, IncrementalCentroidMatchesFullRecomputation)
     for (unsigned int seed = 1; seed <= 5; ++seed)
     {
         const auto g = randomGraph(300, 900, seed);
-        auto incremental = clusterRoadmap(g, {0, 1});
-        addCentroid(g, incremental, 42);
-        addCentroid(g, incremental, 7);
-        const auto full = clusterRoadmap(g, {0, 1, 42, 7});
+        auto incremental = clusterRoadmap(g, {0, 1}, ompl::base::plannerNonTerminatingCondition());
+        addCentroid(g, incremental, 42, ompl::base::plannerNonTerminatingCondition());
+        addCentroid(g, incremental, 7, ompl::base::plannerNonTerminatingCondition());
+        const auto full = clusterRoadmap(g, {0, 1, 42, 7}, ompl::base::plannerNonTerminatingCondition());
         EXPECT_EQ(incremental.cluster, full.cluster);
         for (Vertex v = 0; v < boost::num_vertices(g); ++v)
             EXPECT_DOUBLE_EQ(incremental.distance[v], full.distance[v]);
@@ -116,7 +116,7 @@ namespace
 TEST(Clustering, FindsShortestAndLongestConnectionBetweenTwoClusters)
 {
     const auto g = ring(0);
-    const auto c = clusterRoadmap(g, {0, 3});
+    const auto c = clusterRoadmap(g, {0, 3}, ompl::base::plannerNonTerminatingCondition());
     // Distances from {0, 3}: 1:1 (c0), 2:1 (c1), 5:1 (c0), 4:4 (c1, via 3).
     EXPECT_EQ(c.cluster, (std::vector<int>{0, 0, 1, 1, 1, 0}));
     const auto connections = findConnections(g, c);
@@ -139,7 +139,7 @@ TEST(Clustering, LeavesUnreachableVerticesOutOfEveryCluster)
 {
     RoadmapGraph g(4);
     boost::add_edge(0, 1, RoadmapEdge{1.0}, g);
-    const auto c = clusterRoadmap(g, {0});
+    const auto c = clusterRoadmap(g, {0}, ompl::base::plannerNonTerminatingCondition());
     EXPECT_EQ(c.cluster, (std::vector<int>{0, 0, Clustering::unreached, Clustering::unreached}));
     EXPECT_TRUE(findConnections(g, c).empty());
 }
@@ -163,7 +163,7 @@ TEST(Clustering, FindsTheLongestCycleOfEachCluster)
     edge(5, 4, 1);
     edge(4, 3, 2);
     edge(1, 6, 1);
-    const auto c = clusterRoadmap(g, {0});
+    const auto c = clusterRoadmap(g, {0}, ompl::base::plannerNonTerminatingCondition());
     // Distances: 3 is 3 away both ways; the tree reaches it via 2 (found first).
     const auto cycles = longestCycles(g, c);
     ASSERT_EQ(cycles.size(), 1u);
@@ -184,7 +184,7 @@ TEST(Clustering, ATreeHasNoCycle)
     boost::add_edge(1, 2, RoadmapEdge{1.0}, g);
     boost::add_edge(2, 3, RoadmapEdge{1.0}, g);
     // An edge between two clusters closes no cycle inside either.
-    EXPECT_TRUE(longestCycles(g, clusterRoadmap(g, {0, 3})).empty());
+    EXPECT_TRUE(longestCycles(g, clusterRoadmap(g, {0, 3}, ompl::base::plannerNonTerminatingCondition())).empty());
 }
 
 //  Two clusters that touch through three bridges: 1-2 (cost 3), 6-7 (cost 4),
@@ -196,7 +196,7 @@ TEST(Clustering, ListsAPairAgainWithItsBridgeFarthestFromPMin)
     boost::add_edge(0, 6, RoadmapEdge{1.5}, g);
     boost::add_edge(6, 7, RoadmapEdge{1.0}, g);
     boost::add_edge(7, 3, RoadmapEdge{1.5}, g);
-    const auto c = clusterRoadmap(g, {0, 3});
+    const auto c = clusterRoadmap(g, {0, 3}, ompl::base::plannerNonTerminatingCondition());
     // Far means: the bridge's cluster-0 end is 6.
     const BridgeDistance distance = [](const ClusterBridge &, const ClusterBridge &b) { return b.u == 6 ? 1.0 : 0.0; };
     const auto connections = findConnections(g, c, distance);
@@ -207,4 +207,17 @@ TEST(Clustering, ListsAPairAgainWithItsBridgeFarthestFromPMin)
     EXPECT_DOUBLE_EQ(connections[1].longest.cost, 4.0);
     // Without a distance, one entry per pair.
     EXPECT_EQ(findConnections(g, c).size(), 1u);
+}
+
+TEST(Clustering, StopsWhenTheTimeIsUpLeavingVerticesUnreached)
+{
+    const auto g = randomGraph(3000, 9000, 1);
+    const auto unreached = [](const Clustering &c) {
+        return std::count(c.cluster.begin(), c.cluster.end(), Clustering::unreached);
+    };
+    const auto full = clusterRoadmap(g, {0, 1}, ompl::base::plannerNonTerminatingCondition());
+    const auto stopped = clusterRoadmap(g, {0, 1}, ompl::base::PlannerTerminationCondition([] { return true; }));
+    // A random graph of 3,000 vertices and 9,000 edges leaves a few isolated.
+    EXPECT_LT(unreached(full), 100);
+    EXPECT_GT(unreached(stopped), 1000);
 }

@@ -14,7 +14,8 @@ namespace
     struct Clustered
     {
         test::DiamondRoadmap w;
-        Clustering clustering = clusterRoadmap(w.roadmap->graph(), {w.roadmap->start(), w.roadmap->goal()});
+        Clustering clustering = clusterRoadmap(w.roadmap->graph(), {w.roadmap->start(), w.roadmap->goal()},
+                                               ompl::base::plannerNonTerminatingCondition());
         std::vector<Connection> connections = findConnections(w.roadmap->graph(), clustering);
         PlannerStatistics statistics;
         ConnectionPaths paths{*w.roadmap, 0.05, statistics};

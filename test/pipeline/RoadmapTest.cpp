@@ -71,7 +71,7 @@ TEST(Roadmap, ShortestPathThreadsBothGaps)
     SeededSampler sampler(si, 3);
     RoadmapBuilder builder(roadmap, sampler, settings(10, 100));
     builder.grow(398, never);
-    const auto path = shortestPath(roadmap, roadmap.start(), roadmap.goal());
+    const auto path = shortestPath(roadmap, roadmap.start(), roadmap.goal(), never);
     ASSERT_TRUE(path);
     EXPECT_EQ(path->vertices.front(), roadmap.start());
     EXPECT_EQ(path->vertices.back(), roadmap.goal());
@@ -96,7 +96,7 @@ TEST(Roadmap, NoPathBetweenSeparatedRegions)
     SeededSampler sampler(si, 1);
     RoadmapBuilder builder(roadmap, sampler, settings(8, 100));
     builder.grow(98, never);
-    EXPECT_FALSE(shortestPath(roadmap, roadmap.start(), roadmap.goal()));
+    EXPECT_FALSE(shortestPath(roadmap, roadmap.start(), roadmap.goal(), never));
 }
 
 TEST(Roadmap, GivesUpAfterTheSamplingAttemptsInABlockedSpace)
@@ -108,4 +108,17 @@ TEST(Roadmap, GivesUpAfterTheSamplingAttemptsInABlockedSpace)
     RoadmapBuilder builder(roadmap, sampler, settings(8, 10));
     EXPECT_EQ(builder.grow(100, never), 0u);
     EXPECT_EQ(roadmap.vertexCount(), 2u);
+}
+
+TEST(Roadmap, ShortestPathStopsWhenTheTimeIsUp)
+{
+    const auto si = world();
+    const auto ends = query(si);
+    Roadmap roadmap(si, ends.getState(0), ends.getState(1));
+    SeededSampler sampler(si, 3);
+    RoadmapBuilder builder(roadmap, sampler, settings(10, 100));
+    builder.grow(2000, never);
+    ASSERT_TRUE(shortestPath(roadmap, roadmap.start(), roadmap.goal(), never));
+    EXPECT_FALSE(shortestPath(roadmap, roadmap.start(), roadmap.goal(),
+                              ompl::base::PlannerTerminationCondition([] { return true; })));
 }
