@@ -152,9 +152,12 @@ if(CTOPPRM_BUILD_TESTS)
   add_subdirectory(test)
 endif()
 
-# The scene loader under libFuzzer (docs/architecture.md, "Fuzzing").
+# The scene and mesh loaders under libFuzzer (docs/architecture.md, "Fuzzing").
 if(CTOPPRM_FUZZ)
   add_executable(ctopprm_fuzz_scene test/fuzz/SceneLoaderFuzz.cpp)
   target_link_libraries(ctopprm_fuzz_scene PRIVATE ctopprm_scene)
   target_link_options(ctopprm_fuzz_scene PRIVATE -fsanitize=fuzzer)
+  add_executable(ctopprm_fuzz_mesh test/fuzz/MeshLoaderFuzz.cpp)
+  target_link_libraries(ctopprm_fuzz_mesh PRIVATE ctopprm_scene)
+  target_link_options(ctopprm_fuzz_mesh PRIVATE -fsanitize=fuzzer)
 endif()

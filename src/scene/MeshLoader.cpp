@@ -14,8 +14,9 @@ namespace ctopprm::scene
         if (!std::ifstream(path).good())
             throw std::runtime_error("cannot read mesh file '" + path + "'");
         Assimp::Importer importer;
-        const aiScene *scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
-                                                           aiProcess_PreTransformVertices);
+        const aiScene *scene =
+            importer.ReadFile(path, aiProcess_ValidateDataStructure | aiProcess_Triangulate |
+                                        aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices);
         if (scene == nullptr)
             throw std::runtime_error("cannot load mesh file '" + path + "': " + importer.GetErrorString());
         Mesh mesh;

@@ -208,6 +208,41 @@ queries:
     std::filesystem::remove_all(dir);
 }
 
+// Found by the mesh-loader fuzzer: an OFF file with NUL bytes in a vertex
+// line made Assimp abort in a post-processing step; its data-structure
+// validation now refuses the file first.
+TEST(SceneLoader, RefusesAMalformedMeshFileInOneLine)
+{
+    const auto dir = std::filesystem::temp_directory_path() / "ctopprm-malformed-mesh-test";
+    std::filesystem::create_directories(dir);
+    {
+        std::ofstream off(dir / "bad.off", std::ios::binary);
+        off << "OFF\n4 4 6\n0 0 0\n"
+            << std::string(28, '\0') << "1 0 0\n0 1 0\n0 0 1\n3 0 1 2\n3 0 1 3\n3 0 2 3\n3 1 2 3\n";
+    }
+    std::ofstream(dir / "scene.yaml") << R"(name: bad mesh
+space: 3d
+bounds: {min: [-5, -5, -5], max: [5, 5, 5]}
+robot_radius: 0.1
+obstacles:
+  - {type: mesh, file: bad.off}
+queries:
+  - {name: q, start: [-4, -4, -4], goal: [4, 4, 4]}
+)";
+    try
+    {
+        loadScene((dir / "scene.yaml").string());
+        ADD_FAILURE() << "a malformed mesh loaded";
+    }
+    catch (const SceneError &e)
+    {
+        const std::string message = e.what();
+        EXPECT_NE(message.find("scene.yaml:6: obstacles[0].file: cannot load mesh file"), std::string::npos) << message;
+        EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+    }
+    std::filesystem::remove_all(dir);
+}
+
 TEST(SceneLoader, NamesAMissingSceneFile)
 {
     try
