@@ -166,6 +166,9 @@ namespace ctopprm::scene
 
     bool CollisionWorld::insideSolidMesh(const Eigen::Vector3d &point) const
     {
+        // Every check asks: a world of primitives pays nothing for the ray.
+        if (solids_.empty())
+            return false;
         // Parity of the crossings of a ray in a direction no axis-aligned face or edge shares.
         const Eigen::Vector3d direction = Eigen::Vector3d(1.0, 0.3713, 0.1234).normalized();
         for (const auto &solid : solids_)
