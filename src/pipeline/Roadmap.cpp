@@ -13,7 +13,6 @@
 
 #include <algorithm>
 #include <limits>
-#include <set>
 
 namespace ctopprm
 {
@@ -113,7 +112,10 @@ namespace ctopprm
     struct RoadmapBuilder::Neighbours
     {
         ompl::NearestNeighborsGNATNoThreadSafety<Vertex> index;
-        std::set<std::pair<Vertex, Vertex>> tried; ///< motions already checked, (low, high)
+        /// The neighbours each joined vertex tried. Vertices join in index
+        /// order, so the motion v-n with n < v was checked exactly when v
+        /// is in tried[n]: k entries a vertex instead of a tree node a motion.
+        std::vector<std::vector<Vertex>> tried;
     };
 
     RoadmapBuilder::RoadmapBuilder(Roadmap &roadmap, SeededSampler &sampler, const RoadmapSettings &settings)
@@ -143,17 +145,17 @@ namespace ctopprm
         // Every vertex not yet joined tries its k nearest, so the first batch
         // joins each sample (start and goal too) to its own nearest neighbours
         // as the paper's roadmap does.
-        std::vector<Vertex> near;
+        auto &tried = neighbours_->tried;
+        tried.resize(roadmap_.vertexCount());
         for (; joined_ < roadmap_.vertexCount() && !ptc; ++joined_)
         {
             const Vertex v = joined_;
+            auto &near = tried[v];
             neighbours_->index.nearestK(v, settings_.neighbours + 1, near);
+            near.erase(std::remove(near.begin(), near.end(), v), near.end());
             for (Vertex n : near)
             {
-                if (n == v)
-                    continue;
-                const auto key = std::minmax(v, n);
-                if (!neighbours_->tried.insert(key).second)
+                if (n < v && std::find(tried[n].begin(), tried[n].end(), v) != tried[n].end())
                     continue;
                 if (countedCheckMotion(*si, roadmap_.state(v), roadmap_.state(n)))
                     roadmap_.addEdge(v, n);

@@ -27,9 +27,11 @@ namespace ctopprm
     };
 
     /// Undirected roadmap; vecS keeps vertex indices dense and the order of
-    /// every iteration fixed, so results repeat for a seed.
-    using RoadmapGraph =
-        boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, RoadmapVertex, RoadmapEdge>;
+    /// every iteration fixed, so results repeat for a seed. The edges too sit
+    /// in a vector (the default list allocates a node per edge); the roadmap
+    /// never removes one.
+    using RoadmapGraph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, RoadmapVertex, RoadmapEdge,
+                                               boost::no_property, boost::vecS>;
     using Vertex = RoadmapGraph::vertex_descriptor;
 
     /// The dense roadmap of one query, from its start and goal vertices on. Owns its states.
