@@ -56,8 +56,8 @@ namespace ctopprm
         ConnectionPaths connectionPaths(run_->roadmap, context.uvdResolution, context.statistics);
         run_->clustering = refineClusters(run_->roadmap, connectionPaths, refinementSettings(settings_), context.ptc);
         context.statistics.set(Statistic::clusters, static_cast<double>(run_->clustering.clusterCount()));
-        // Finding the connections of a large roadmap takes ms, and a search
-        // after the time is up returns nothing.
+        // Finding the connections of a large roadmap takes ms, and the
+        // search does not run after the time is up.
         if (context.ptc)
         {
             run_->clusterGraph = {};
@@ -73,9 +73,6 @@ namespace ctopprm
         // The cluster graph has portals: a branch is measured through the
         // bridges between its clusters, not through their centroids.
         std::vector<ompl::geometric::PathGeometric> raw;
-        // prepareSearch() left no cluster graph.
-        if (context.ptc)
-            return raw;
         for (const auto &graphPath : findSimplePaths(run_->clusterGraph, settings_.kappaP * run_->shortest->length,
                                                      settings_.maxRawPaths, context.ptc))
             raw.push_back(assemblePath(si_, run_->clusterGraph, graphPath));

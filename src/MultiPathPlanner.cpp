@@ -234,6 +234,9 @@ namespace ctopprm
             prepareSearch(context);
         }
         std::vector<ompl::geometric::PathGeometric> raw;
+        // A search after the time is up finds nothing, and a stopped
+        // prepareSearch() may have left nothing to search.
+        if (!ptc)
         {
             StageTimer timer(statistics_, pathSearchStage);
             raw = findRawPaths(context);
@@ -291,6 +294,8 @@ namespace ctopprm
                 StageTimer timer(statistics_, clusteringStage);
                 prepareSearch(context);
             }
+            if (ptc)
+                return;
             std::vector<ompl::geometric::PathGeometric> raw;
             {
                 StageTimer timer(statistics_, pathSearchStage);

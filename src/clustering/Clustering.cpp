@@ -1,6 +1,6 @@
 #include "clustering/Clustering.h"
 
-#include "pipeline/PathSampling.h"
+#include "pipeline/PeriodicCheck.h"
 
 #include <algorithm>
 #include <functional>

@@ -3,6 +3,7 @@
 #include "pipeline/CheckCounts.h"
 
 #include "pipeline/PathSampling.h"
+#include "pipeline/PeriodicCheck.h"
 
 #include <algorithm>
 #include <array>
@@ -30,7 +31,7 @@ namespace ctopprm
                 , stop_(ptc, 32)
                 , p_(a.spaceInformation()->allocState())
                 , q_(a.spaceInformation()->allocState())
-                , diagonal_(a.size(), unknown)
+                , diagonal_(a.size())
             {}
             ~Chords()
             {
@@ -43,8 +44,8 @@ namespace ctopprm
             /// Whether chord a[i]-b[j] is free; nothing once ptc has fired.
             std::optional<bool> free(std::size_t i, std::size_t j)
             {
-                if (i == j && diagonal_[i] != unknown)
-                    return diagonal_[i] == freeChord;
+                if (i == j && diagonal_[i])
+                    return diagonal_[i];
                 for (const auto &r : recent_)
                     if (r.i == i && r.j == j)
                         return r.free;
@@ -54,7 +55,7 @@ namespace ctopprm
                 b_.state(j, q_);
                 const auto answer = visible(p_, q_);
                 if (answer && i == j)
-                    diagonal_[i] = *answer ? freeChord : blockedChord;
+                    diagonal_[i] = answer;
                 else if (answer)
                 {
                     recent_[next_] = {i, j, *answer};
@@ -102,10 +103,7 @@ namespace ctopprm
             PeriodicCheck stop_;   ///< a chord is cheap: ptc is asked every 32
             ompl::base::State *p_; ///< the chord's ends, written for each test
             ompl::base::State *q_;
-            static constexpr signed char unknown = -1;
-            static constexpr signed char blockedChord = 0;
-            static constexpr signed char freeChord = 1;
-            std::vector<signed char> diagonal_;
+            std::vector<std::optional<bool>> diagonal_; ///< nothing where not tested yet
             struct Tested
             {
                 std::size_t i{std::numeric_limits<std::size_t>::max()};

@@ -1,6 +1,5 @@
 #pragma once
 
-#include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/geometric/PathGeometric.h>
 
@@ -49,27 +48,5 @@ namespace ctopprm
     private:
         const ompl::geometric::PathGeometric &path_;
         std::vector<std::size_t> first_; ///< the index of each vertex among the points
-    };
-
-    /// Whether \p ptc has fired, asked every \p period calls (a loop of
-    /// cheap steps would spend more on the question than on the work).
-    class PeriodicCheck
-    {
-    public:
-        PeriodicCheck(const ompl::base::PlannerTerminationCondition &ptc, unsigned int period = 1024)
-            : ptc_(ptc), period_(period)
-        {}
-        bool fired()
-        {
-            if (++calls_ % period_ == 0)
-                fired_ = fired_ || ptc_;
-            return fired_;
-        }
-
-    private:
-        const ompl::base::PlannerTerminationCondition &ptc_;
-        unsigned int period_;
-        unsigned int calls_{0};
-        bool fired_{false};
     };
 } // namespace ctopprm

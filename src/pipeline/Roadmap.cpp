@@ -1,7 +1,7 @@
 #include "pipeline/Roadmap.h"
 
 #include "pipeline/CheckCounts.h"
-#include "pipeline/PathSampling.h"
+#include "pipeline/PeriodicCheck.h"
 
 #include "pipeline/SeededSampler.h"
 
@@ -214,8 +214,6 @@ namespace ctopprm
         if (!builder_ || builder_->grow(count, ptc) == 0)
             return false;
         report(statistics);
-        if (ptc)
-            return false;
         auto path = ctopprm::shortestPath(roadmap, roadmap.start(), roadmap.goal(), ptc);
         // Interrupted, it says nothing of the grown roadmap: keep the last one.
         if (ptc)

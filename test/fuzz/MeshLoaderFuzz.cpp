@@ -30,10 +30,11 @@ namespace
     const std::filesystem::path &folder()
     {
         // One folder per process: parallel fuzzing jobs do not share files.
-        static const auto dir =
-            std::filesystem::temp_directory_path() / ("ctopprm-mesh-fuzz-" + std::to_string(::getpid()));
-        static const bool made = std::filesystem::create_directories(dir) || true;
-        (void)made;
+        static const auto dir = [] {
+            auto d = std::filesystem::temp_directory_path() / ("ctopprm-mesh-fuzz-" + std::to_string(::getpid()));
+            std::filesystem::create_directories(d);
+            return d;
+        }();
         return dir;
     }
 } // namespace
