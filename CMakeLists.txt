@@ -55,6 +55,7 @@ add_library(ctopprm
   src/CTopPRMSettings.cpp
   # the stages every planner shares: sampling, roadmap, search, filtering
   src/pipeline/SeededSampler.cpp
+  src/pipeline/NeighbourIndex.cpp
   src/pipeline/Roadmap.cpp
   src/pipeline/PathGraph.cpp
   src/pipeline/PathSampling.cpp
@@ -78,7 +79,7 @@ add_library(ctopprm::ctopprm ALIAS ctopprm)
 target_include_directories(ctopprm
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(ctopprm PUBLIC ompl::ompl Eigen3::Eigen PRIVATE Boost::graph)
+target_link_libraries(ctopprm PUBLIC ompl::ompl Eigen3::Eigen PRIVATE Boost::graph nanoflann::nanoflann)
 target_compile_options(ctopprm PRIVATE ${warnings})
 set_target_properties(ctopprm PROPERTIES EXPORT_NAME ctopprm POSITION_INDEPENDENT_CODE ON)
 

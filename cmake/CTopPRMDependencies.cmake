@@ -4,6 +4,7 @@ include(CMakeFindDependencyMacro)
 
 find_dependency(Eigen3 3.3 NO_MODULE)
 find_dependency(Boost 1.71 COMPONENTS graph)
+find_dependency(nanoflann)
 find_dependency(ompl)
 
 # OMPL before 1.7 exports variables only (and Debian's 1.5.2 lists the boost

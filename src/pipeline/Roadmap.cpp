@@ -1,11 +1,11 @@
 #include "pipeline/Roadmap.h"
 
 #include "pipeline/CheckCounts.h"
+#include "pipeline/NeighbourIndex.h"
 #include "pipeline/PeriodicCheck.h"
 
 #include "pipeline/SeededSampler.h"
 
-#include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
 #include <ompl/util/Console.h>
 
 #include <boost/graph/dijkstra_shortest_paths.hpp>
@@ -111,7 +111,9 @@ namespace ctopprm
 
     struct RoadmapBuilder::Neighbours
     {
-        ompl::NearestNeighborsGNATNoThreadSafety<Vertex> index;
+        explicit Neighbours(const Roadmap &roadmap) : index(roadmap) {}
+
+        NeighbourIndex index;
         /// The neighbours each joined vertex tried. Vertices join in index
         /// order, so the motion v-n with n < v was checked exactly when v
         /// is in tried[n]: k entries a vertex instead of a tree node a motion.
@@ -119,12 +121,8 @@ namespace ctopprm
     };
 
     RoadmapBuilder::RoadmapBuilder(Roadmap &roadmap, SeededSampler &sampler, const RoadmapSettings &settings)
-        : roadmap_(roadmap), sampler_(sampler), settings_(settings), neighbours_(std::make_unique<Neighbours>())
+        : roadmap_(roadmap), sampler_(sampler), settings_(settings), neighbours_(std::make_unique<Neighbours>(roadmap))
     {
-        const auto si = roadmap_.spaceInformation();
-        neighbours_->index.setDistanceFunction([this, si](const Vertex &a, const Vertex &b) {
-            return si->distance(roadmap_.state(a), roadmap_.state(b));
-        });
         for (Vertex v = 0; v < roadmap_.vertexCount(); ++v)
             neighbours_->index.add(v);
     }

@@ -1,0 +1,147 @@
+#include "pipeline/NeighbourIndex.h"
+
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+
+#include <nanoflann.hpp>
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+#include <typeinfo>
+#include <utility>
+
+namespace ctopprm
+{
+    /// Full trees of `chunk` points each and one tree of the rest, rebuilt
+    /// before a query when points were added: no build takes longer than one
+    /// of `chunk` points (under a ms), so the termination condition is never
+    /// kept waiting, where one tree of every point would be rebuilt whole.
+    class NeighbourIndex::KdForest
+    {
+    public:
+        explicit KdForest(unsigned int dimension) : dimension_(dimension) {}
+
+        void add(const double *values)
+        {
+            coordinates_.insert(coordinates_.end(), values, values + dimension_);
+            if (size() - tailBegin_ < chunk)
+            {
+                tail_.reset();
+                return;
+            }
+            full_.push_back(std::make_unique<Tree>(coordinates_, dimension_, tailBegin_, chunk));
+            tailBegin_ += chunk;
+        }
+
+        void nearestK(std::size_t v, std::size_t k, std::vector<Vertex> &out)
+        {
+            if (!tail_ && size() > tailBegin_)
+                tail_ = std::make_unique<Tree>(coordinates_, dimension_, tailBegin_, size() - tailBegin_);
+            const double *query = &coordinates_[v * dimension_];
+            found_.clear();
+            for (const auto &tree : full_)
+                tree->search(query, k, found_);
+            if (tail_)
+                tail_->search(query, k, found_);
+            const std::size_t count = std::min(k, found_.size());
+            // One tree's answer is sorted already; several are merged, ties by index.
+            if (full_.size() + (tail_ ? 1 : 0) > 1)
+                std::partial_sort(found_.begin(), found_.begin() + static_cast<std::ptrdiff_t>(count), found_.end());
+            out.clear();
+            for (std::size_t i = 0; i < count; ++i)
+                out.push_back(found_[i].second);
+        }
+
+    private:
+        static constexpr std::size_t chunk = 4096;
+
+        /// nanoflann's view of the points begin .. begin + count - 1.
+        struct Points
+        {
+            const std::vector<double> *coordinates;
+            unsigned int dimension;
+            std::size_t begin;
+            std::size_t count;
+
+            std::size_t kdtree_get_point_count() const { return count; }
+            double kdtree_get_pt(std::size_t i, std::size_t d) const
+            {
+                return (*coordinates)[(begin + i) * dimension + d];
+            }
+            template <typename Box> bool kdtree_get_bbox(Box &) const { return false; }
+        };
+
+        using KdTree =
+            nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Points>, Points, -1, std::size_t>;
+
+        struct Tree
+        {
+            Tree(const std::vector<double> &coordinates, unsigned int dimension, std::size_t begin, std::size_t count)
+                : points{&coordinates, dimension, begin, count}, index(dimension, points)
+            {}
+
+            /// Appends (squared distance, vertex) of the k nearest in this tree.
+            void search(const double *query, std::size_t k, std::vector<std::pair<double, Vertex>> &found) const
+            {
+                indices.resize(k);
+                distances.resize(k);
+                nanoflann::KNNResultSet<double, std::size_t> result(k);
+                result.init(indices.data(), distances.data());
+                index.findNeighbors(result, query, nanoflann::SearchParams());
+                for (std::size_t i = 0; i < result.size(); ++i)
+                    found.emplace_back(distances[i], points.begin + indices[i]);
+            }
+
+            Points points; ///< before index, which keeps a reference to it
+            KdTree index;
+            mutable std::vector<std::size_t> indices;
+            mutable std::vector<double> distances;
+        };
+
+        std::size_t size() const { return coordinates_.size() / dimension_; }
+
+        unsigned int dimension_;
+        std::vector<double> coordinates_; ///< point i at [i * dimension_, (i + 1) * dimension_)
+        std::vector<std::unique_ptr<Tree>> full_;
+        std::size_t tailBegin_{0};
+        std::unique_ptr<Tree> tail_; ///< of the points from tailBegin_ on; null when out of date
+        std::vector<std::pair<double, Vertex>> found_;
+    };
+
+    NeighbourIndex::NeighbourIndex(const Roadmap &roadmap) : roadmap_(roadmap)
+    {
+        const auto &space = *roadmap.spaceInformation()->getStateSpace();
+        if (typeid(space) == typeid(ompl::base::RealVectorStateSpace))
+        {
+            kd_ = std::make_unique<KdForest>(space.getDimension());
+            return;
+        }
+        gnat_ = std::make_unique<ompl::NearestNeighborsGNATNoThreadSafety<Vertex>>();
+        const auto si = roadmap.spaceInformation();
+        gnat_->setDistanceFunction([this, si](const Vertex &a, const Vertex &b) {
+            return si->distance(roadmap_.state(a), roadmap_.state(b));
+        });
+    }
+
+    NeighbourIndex::~NeighbourIndex() = default;
+
+    void NeighbourIndex::add(Vertex v)
+    {
+        if (v != added_)
+            throw std::invalid_argument("NeighbourIndex::add: vertex " + std::to_string(v) +
+                                        " added out of order (next is " + std::to_string(added_) + ")");
+        ++added_;
+        if (kd_)
+            kd_->add(roadmap_.state(v)->as<ompl::base::RealVectorStateSpace::StateType>()->values);
+        else
+            gnat_->add(v);
+    }
+
+    void NeighbourIndex::nearestK(Vertex v, std::size_t k, std::vector<Vertex> &out)
+    {
+        if (kd_)
+            kd_->nearestK(v, k, out);
+        else
+            gnat_->nearestK(v, k, out);
+    }
+} // namespace ctopprm

@@ -1,0 +1,41 @@
+#pragma once
+
+#include "pipeline/Roadmap.h"
+
+#include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
+
+#include <memory>
+#include <vector>
+
+namespace ctopprm
+{
+    /// The k nearest roadmap vertices of a roadmap vertex, by the space's
+    /// distance. In OMPL's R^n space (RealVectorStateSpace itself, whose
+    /// distance is Euclidean) a forest of nanoflann k-d trees over a copy of
+    /// the coordinates; in any other space OMPL's GNAT. Both give the exact k
+    /// nearest, nearest first, so the roadmap is the same either way (exact
+    /// distance ties aside); the k-d trees take about a third of GNAT's time.
+    class NeighbourIndex
+    {
+    public:
+        explicit NeighbourIndex(const Roadmap &roadmap);
+        ~NeighbourIndex();
+        NeighbourIndex(const NeighbourIndex &) = delete;
+        NeighbourIndex &operator=(const NeighbourIndex &) = delete;
+
+        /// Adds roadmap vertex \p v. Vertices are added in index order, each
+        /// once, from 0; std::invalid_argument otherwise.
+        void add(Vertex v);
+        /// The \p k indexed vertices nearest \p v (an indexed vertex, so \p v
+        /// itself is among them), nearest first, into \p out.
+        void nearestK(Vertex v, std::size_t k, std::vector<Vertex> &out);
+
+    private:
+        class KdForest;
+
+        const Roadmap &roadmap_;
+        Vertex added_{0};
+        std::unique_ptr<KdForest> kd_;
+        std::unique_ptr<ompl::NearestNeighborsGNATNoThreadSafety<Vertex>> gnat_;
+    };
+} // namespace ctopprm

@@ -1,0 +1,122 @@
+#include "pipeline/NeighbourIndex.h"
+
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <stdexcept>
+
+using namespace ctopprm;
+namespace ob = ompl::base;
+
+namespace
+{
+    /// A roadmap of \p count states, every coordinate uniform in [0, 10]
+    /// (an angle in [-pi, pi]) with a fixed seed, each vertex indexed.
+    struct RandomRoadmap
+    {
+        RandomRoadmap(const ob::StateSpacePtr &space, std::size_t count)
+            : si(makeSpaceInformation(space)), start(si), goal(si), roadmap(si, draw(start), draw(goal)), index(roadmap)
+        {
+            while (roadmap.vertexCount() < count)
+                roadmap.addVertex(draw(start));
+            for (Vertex v = 0; v < roadmap.vertexCount(); ++v)
+                index.add(v);
+        }
+
+        static ob::SpaceInformationPtr makeSpaceInformation(const ob::StateSpacePtr &space)
+        {
+            space->setup();
+            return std::make_shared<ob::SpaceInformation>(space);
+        }
+
+        /// Draws into \p state and returns it.
+        const ob::State *draw(ob::ScopedState<> &state)
+        {
+            std::vector<double> reals(si->getStateDimension());
+            for (double &x : reals)
+                x = rng.uniformReal(0.0, 10.0);
+            if (si->getStateSpace()->getType() == ob::STATE_SPACE_SE2)
+                reals[2] = rng.uniformReal(-3.14159, 3.14159);
+            si->getStateSpace()->copyFromReals(state.get(), reals);
+            return state.get();
+        }
+
+        /// The k nearest of v by brute force, nearest first, ties by index.
+        std::vector<Vertex> bruteForce(Vertex v, std::size_t k) const
+        {
+            std::vector<std::pair<double, Vertex>> all;
+            for (Vertex u = 0; u < roadmap.vertexCount(); ++u)
+                all.emplace_back(si->distance(roadmap.state(v), roadmap.state(u)), u);
+            std::sort(all.begin(), all.end());
+            std::vector<Vertex> nearest;
+            for (std::size_t i = 0; i < std::min(k, all.size()); ++i)
+                nearest.push_back(all[i].second);
+            return nearest;
+        }
+
+        void expectExactNearest(std::size_t k, std::size_t stride)
+        {
+            std::vector<Vertex> found;
+            for (Vertex v = 0; v < roadmap.vertexCount(); v += stride)
+            {
+                index.nearestK(v, k, found);
+                ASSERT_EQ(found, bruteForce(v, k)) << "vertex " << v;
+            }
+        }
+
+        ob::SpaceInformationPtr si;
+        ompl::RNG rng{5};
+        ob::ScopedState<> start;
+        ob::ScopedState<> goal;
+        Roadmap roadmap;
+        NeighbourIndex index;
+    };
+
+    ob::StateSpacePtr box3()
+    {
+        auto space = std::make_shared<ob::RealVectorStateSpace>(3);
+        space->setBounds(0.0, 10.0);
+        return space;
+    }
+} // namespace
+
+TEST(NeighbourIndex, FindsTheExactKNearestInRn)
+{
+    RandomRoadmap small(box3(), 300);
+    small.expectExactNearest(14, 1);
+    // More than one k-d tree (4096 points each): the answers are merged.
+    RandomRoadmap large(box3(), 9000);
+    large.expectExactNearest(14, 97);
+}
+
+TEST(NeighbourIndex, FindsTheExactKNearestInAnyOtherSpace)
+{
+    auto space = std::make_shared<ob::SE2StateSpace>();
+    ob::RealVectorBounds bounds(2);
+    bounds.setLow(0.0);
+    bounds.setHigh(10.0);
+    space->setBounds(bounds);
+    RandomRoadmap roadmap(space, 500);
+    roadmap.expectExactNearest(14, 1);
+}
+
+TEST(NeighbourIndex, ReturnsEveryVertexWhenKExceedsThem)
+{
+    RandomRoadmap roadmap(box3(), 5);
+    std::vector<Vertex> found;
+    roadmap.index.nearestK(3, 10, found);
+    EXPECT_EQ(found, roadmap.bruteForce(3, 10));
+    EXPECT_EQ(found.size(), 5u);
+}
+
+TEST(NeighbourIndex, RefusesAVertexAddedOutOfOrder)
+{
+    RandomRoadmap roadmap(box3(), 5);
+    NeighbourIndex other(roadmap.roadmap);
+    other.add(0);
+    EXPECT_THROW(other.add(2), std::invalid_argument);
+}
