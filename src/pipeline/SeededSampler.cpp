@@ -8,6 +8,8 @@
 
 #include <boost/math/constants/constants.hpp>
 
+#include <cmath>
+
 namespace ctopprm
 {
     namespace
@@ -41,14 +43,29 @@ namespace ctopprm
         if (space->getType() != ompl::base::STATE_SPACE_REAL_VECTOR)
             return false;
         const unsigned int n = space->getDimension();
-        const auto *a = start->as<ompl::base::RealVectorStateSpace::StateType>();
-        const auto *b = goal->as<ompl::base::RealVectorStateSpace::StateType>();
-        if (!(maxLength > si_->distance(start, goal)))
+        const double *a = start->as<ompl::base::RealVectorStateSpace::StateType>()->values;
+        const double *b = goal->as<ompl::base::RealVectorStateSpace::StateType>()->values;
+        const double focalDistance = si_->distance(start, goal);
+        if (!(maxLength > focalDistance))
             return false;
-        ellipsoid_ = std::make_shared<ompl::ProlateHyperspheroid>(n, a->values, b->values);
-        ellipsoid_->setTransverseDiameter(maxLength);
-        sampleBounds_ =
-            space->as<ompl::base::RealVectorStateSpace>()->getBounds().getVolume() < ellipsoid_->getPhsMeasure();
+        Ellipsoid e{{a, a + n},
+                    {b, b + n},
+                    std::vector<double>(n),
+                    std::vector<double>(n, 0.0),
+                    maxLength / 2.0,
+                    std::sqrt(maxLength * maxLength - focalDistance * focalDistance) / 2.0};
+        for (unsigned int i = 0; i < n; ++i)
+        {
+            e.centre[i] = (a[i] + b[i]) / 2.0;
+            if (focalDistance > 0.0)
+                e.axis[i] = (b[i] - a[i]) / focalDistance;
+        }
+        const double halfN = static_cast<double>(n) / 2.0;
+        const double unitBall = std::pow(boost::math::constants::pi<double>(), halfN) / std::tgamma(halfN + 1.0);
+        const double volume = unitBall * e.transverseRadius * std::pow(e.conjugateRadius, static_cast<double>(n - 1));
+        sampleBounds_ = space->as<ompl::base::RealVectorStateSpace>()->getBounds().getVolume() < volume;
+        ellipsoid_ = std::move(e);
+        ball_.resize(n);
         return true;
     }
 
@@ -56,8 +73,13 @@ namespace ctopprm
     {
         if (ellipsoid_)
         {
-            rng_.uniformProlateHyperspheroid(ellipsoid_,
-                                             out->as<ompl::base::RealVectorStateSpace::StateType>()->values);
+            double *values = out->as<ompl::base::RealVectorStateSpace::StateType>()->values;
+            if (sampleBounds_)
+            {
+                sampleUniform(si_->getStateSpace().get(), out);
+                return insideEllipsoid(values);
+            }
+            sampleEllipsoid(values);
             return si_->satisfiesBounds(out);
         }
         if (fallback_)
@@ -65,6 +87,48 @@ namespace ctopprm
         else
             sampleUniform(si_->getStateSpace().get(), out);
         return true;
+    }
+
+    void SeededSampler::sampleEllipsoid(double *out)
+    {
+        // A uniform point s of the unit ball (a normal direction, a radius
+        // u^(1/n)), stretched to the transverse radius along the axis and the
+        // conjugate radius across it.
+        const auto &e = *ellipsoid_;
+        const std::size_t n = ball_.size();
+        double norm2 = 0.0;
+        while (!(norm2 > 0.0))
+        {
+            norm2 = 0.0;
+            for (double &x : ball_)
+            {
+                x = rng_.gaussian01();
+                norm2 += x * x;
+            }
+        }
+        const double scale = std::pow(rng_.uniform01(), 1.0 / static_cast<double>(n)) / std::sqrt(norm2);
+        double along = 0.0;
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            ball_[i] *= scale;
+            along += ball_[i] * e.axis[i];
+        }
+        const double stretch = (e.transverseRadius - e.conjugateRadius) * along;
+        for (std::size_t i = 0; i < n; ++i)
+            out[i] = e.centre[i] + e.conjugateRadius * ball_[i] + stretch * e.axis[i];
+    }
+
+    bool SeededSampler::insideEllipsoid(const double *x) const
+    {
+        const auto &e = *ellipsoid_;
+        double d1 = 0.0;
+        double d2 = 0.0;
+        for (std::size_t i = 0; i < e.centre.size(); ++i)
+        {
+            d1 += (x[i] - e.focus1[i]) * (x[i] - e.focus1[i]);
+            d2 += (x[i] - e.focus2[i]) * (x[i] - e.focus2[i]);
+        }
+        return std::sqrt(d1) + std::sqrt(d2) <= 2.0 * e.transverseRadius;
     }
 
     void SeededSampler::sampleUniform(const ompl::base::StateSpace *space, ompl::base::State *out)

@@ -3,10 +3,11 @@
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/StateSampler.h>
-#include <ompl/util/ProlateHyperspheroid.h>
 #include <ompl/util/RandomNumbers.h>
 
 #include <memory>
+#include <optional>
+#include <vector>
 
 namespace ctopprm
 {
@@ -32,18 +33,35 @@ namespace ctopprm
         /// Draws a state into \p out; false when an informed draw fell outside
         /// the bounds or the ellipsoid (the caller counts it as a failed
         /// attempt). Of the ellipsoid and the bounds, the smaller is sampled
-        /// and the other rejects, as OMPL's direct informed sampler does.
+        /// and the other rejects, as OMPL's direct informed sampler does;
+        /// unlike OMPL's, a draw allocates nothing.
         bool sample(ompl::base::State *out);
 
     private:
         void sampleUniform(const ompl::base::StateSpace *space, ompl::base::State *out);
+        void sampleEllipsoid(double *out);
+        bool insideEllipsoid(const double *x) const;
+
+        /// The informed set: points whose distances to the two foci sum to at
+        /// most 2 transverseRadius; an ellipsoid of that radius along the
+        /// axis between them and conjugateRadius across it.
+        struct Ellipsoid
+        {
+            std::vector<double> focus1;
+            std::vector<double> focus2;
+            std::vector<double> centre;
+            std::vector<double> axis; ///< unit, from focus1 to focus2; zero when they coincide
+            double transverseRadius;
+            double conjugateRadius;
+        };
 
         ompl::base::SpaceInformationPtr si_;
         ompl::RNG rng_;
         bool repeatable_;
         ompl::base::StateSamplerPtr fallback_;
-        std::shared_ptr<ompl::ProlateHyperspheroid> ellipsoid_;
+        std::optional<Ellipsoid> ellipsoid_;
         bool sampleBounds_{false}; ///< the bounds are the smaller: draw in them, reject outside the ellipsoid
+        std::vector<double> ball_; ///< a draw in the unit ball, kept to allocate nothing per draw
     };
 
     /// Draws until \p out is a valid state, each draw taken from \p budget;

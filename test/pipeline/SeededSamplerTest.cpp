@@ -6,6 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <functional>
+
 using namespace ctopprm;
 
 namespace
@@ -66,4 +69,79 @@ TEST(SeededSampler, InformedSamplesLieInTheEllipse)
     }
     si->freeState(s);
     EXPECT_FALSE(sampler.setInformed(ends.getState(0), ends.getState(1), 3.0));
+}
+
+namespace
+{
+    /// Fractions of \p count informed draws: accepted, and of those accepted
+    /// the ones for which \p inside holds; every accepted draw must lie in the
+    /// bounds and the ellipse with foci \p a, \p b and length \p length.
+    std::pair<double, double> informedFractions(const ompl::base::SpaceInformationPtr &si,
+                                                const std::pair<double, double> &a, const std::pair<double, double> &b,
+                                                double length, int count,
+                                                const std::function<bool(double, double)> &inside)
+    {
+        const auto ends = test::polyline(si, {a, b});
+        SeededSampler sampler(si, 3);
+        EXPECT_TRUE(sampler.setInformed(ends.getState(0), ends.getState(1), length));
+        ompl::base::State *s = si->allocState();
+        int accepted = 0;
+        int in = 0;
+        for (int i = 0; i < count; ++i)
+        {
+            if (!sampler.sample(s))
+                continue;
+            ++accepted;
+            EXPECT_TRUE(si->satisfiesBounds(s));
+            EXPECT_LE(si->distance(ends.getState(0), s) + si->distance(s, ends.getState(1)), length + 1e-9);
+            const auto [x, y] = test::xy(s);
+            in += inside(x, y);
+        }
+        si->freeState(s);
+        return {static_cast<double>(accepted) / count, static_cast<double>(in) / std::max(accepted, 1)};
+    }
+} // namespace
+
+TEST(SeededSampler, InformedSamplesAreUniformInAnEllipseInsideTheBounds)
+{
+    // Foci (3, 3) and (7, 7), length 8: semi-axes 4 along the diagonal and
+    // sqrt(8) across it, inside the 10 x 10 bounds, so every draw is kept. Uniform:
+    // half of them in the ellipse scaled by 1/sqrt(2), half on either side
+    // of each axis.
+    const auto si = test::planarWorld(10, 10, {});
+    const double r = std::sqrt(0.5);
+    auto scaled = [r](double x, double y) {
+        const double along = ((x - 5) + (y - 5)) / std::sqrt(2.0);
+        const double across = ((x - 5) - (y - 5)) / std::sqrt(2.0);
+        return std::pow(along / (4 * r), 2) + std::pow(across / (std::sqrt(8.0) * r), 2) <= 1.0;
+    };
+    const auto [accepted, inScaled] = informedFractions(si, {3, 3}, {7, 7}, 8.0, 20000, scaled);
+    EXPECT_EQ(accepted, 1.0);
+    EXPECT_NEAR(inScaled, 0.5, 0.02);
+    EXPECT_NEAR(informedFractions(si, {3, 3}, {7, 7}, 8.0, 20000, [](double x, double y) { return x + y > 10; }).second,
+                0.5, 0.02);
+    EXPECT_NEAR(informedFractions(si, {3, 3}, {7, 7}, 8.0, 20000, [](double x, double y) { return x > y; }).second, 0.5,
+                0.02);
+}
+
+TEST(SeededSampler, InformedSamplesAreUniformWhereTheBoundsCutTheEllipse)
+{
+    // A 10 x 2 strip and foci (2, 1), (8, 1) with length 8: the ellipse (area
+    // 33) is larger than the strip (20), so the strip is drawn and the ellipse
+    // rejects. The kept fraction is the area of their intersection over the
+    // strip's, counted here on a fine grid.
+    const auto si = test::planarWorld(10, 2, {});
+    auto inEllipse = [](double x, double y) { return std::hypot(x - 2, y - 1) + std::hypot(x - 8, y - 1) <= 8.0; };
+    int cells = 0;
+    int inside = 0;
+    for (int i = 0; i < 1000; ++i)
+        for (int j = 0; j < 200; ++j)
+        {
+            ++cells;
+            inside += inEllipse((i + 0.5) / 100.0, (j + 0.5) / 100.0);
+        }
+    const auto [accepted, left] =
+        informedFractions(si, {2, 1}, {8, 1}, 8.0, 20000, [](double x, double) { return x < 5; });
+    EXPECT_NEAR(accepted, static_cast<double>(inside) / cells, 0.01);
+    EXPECT_NEAR(left, 0.5, 0.02);
 }
