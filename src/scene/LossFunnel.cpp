@@ -134,15 +134,20 @@ namespace ctopprm::scene
             Loss loss = Loss::none;
             if (!roadmapHasLabel(roadmap, scene_.robotPosition(), scene_.gates, words(cls)))
                 loss = Loss::roadmap;
-            else if (stages_.empty())
-                loss = Loss::search;
             else
-                for (const auto &[stage, labels] : stages_)
-                    if (labels.count(cls) == 0)
-                    {
-                        loss = lossAt(stage);
-                        break;
-                    }
+            {
+                // A raw path that passes a cluster twice may first be
+                // labelled otherwise and gain the class when shortened: the
+                // class is lost where it leaves the candidates for good.
+                std::size_t after = 0;
+                for (std::size_t i = 0; i < stages_.size(); ++i)
+                    if (stages_[i].second.count(cls) != 0)
+                        after = i + 1;
+                if (stages_.empty())
+                    loss = Loss::search;
+                else if (after < stages_.size())
+                    loss = lossAt(stages_[after].first);
+            }
             result.push_back(loss);
         }
         return result;

@@ -1,5 +1,7 @@
 #include <ctopprm/scene/LossFunnel.h>
 
+#include <ctopprm/scene/GateLabeller.h>
+
 #include <ctopprm/CTopPRM.h>
 #include <ctopprm/PlannerRegistry.h>
 #include <ctopprm/scene/SceneLoader.h>
@@ -108,4 +110,45 @@ TEST(LossFunnel, NamesTheStageThatLostEachClass)
     planner->getPlannerData(data);
     // W1 is the shortest; kappa_s 1.0 prunes every longer class; no free edge fits through W3.
     EXPECT_EQ(funnel.losses(data), (std::vector<Loss>{Loss::none, Loss::prune, Loss::roadmap}));
+}
+
+TEST(LossFunnel, AClassThatReturnsAfterShorteningWasNotLost)
+{
+    const auto scene = parseScene(threeWindows, "three-windows.yaml", ".");
+    auto ss = makeSimpleSetup(scene, scene.defaultQuery());
+    const auto &si = ss->getSpaceInformation();
+    // S (4.5, 1) - G (4.5, 9) joined through W1 and through W2.
+    ompl::base::PlannerData data(si);
+    planarRoadmap(data, {{4.5, 1}, {4.5, 9}, {4.5, 5}, {8.5, 5}}, {{0, 2}, {2, 1}, {0, 3}, {3, 1}});
+    auto path = [&](const std::vector<std::pair<double, double>> &points) {
+        ompl::geometric::PathGeometric p(si);
+        ompl::base::ScopedState<> s(si);
+        for (const auto &[x, y] : points)
+        {
+            s[0] = x;
+            s[1] = y;
+            p.append(s.get());
+        }
+        return p;
+    };
+    const auto w1 = path({{4.5, 1}, {4.5, 9}});
+    // Through W2, back down through W1 and up through W2 again: labelled W2 W1 W2.
+    const auto looping = path({{4.5, 1}, {8.5, 4}, {8.5, 6}, {4.5, 6}, {4.5, 4}, {8.5, 4}, {8.5, 9}, {4.5, 9}});
+    const auto w2 = path({{4.5, 1}, {8.5, 5}, {4.5, 9}});
+    ASSERT_EQ(labelText(gateLabel(looping, scene.robotPosition(), scene.gates)), "W2 W1 W2");
+    ASSERT_EQ(labelText(gateLabel(w2, scene.robotPosition(), scene.gates)), "W2");
+    LossFunnel funnel(scene);
+    auto observe = funnel.observer();
+    observe(PathStage::raw, 0, {w1, looping});
+    observe(PathStage::shortened, 0, {w1, w2});
+    observe(PathStage::pruned, 0, {w1, w2});
+    observe(PathStage::distinct, 0, {w1});
+    // W2 was missing from the raw paths and lost for good by the UVD filter.
+    EXPECT_EQ(funnel.losses(data), (std::vector<Loss>{Loss::none, Loss::uvdFilter, Loss::roadmap}));
+    observe = funnel.observer();
+    observe(PathStage::raw, 0, {w1, looping});
+    observe(PathStage::shortened, 0, {w1, w2});
+    observe(PathStage::pruned, 0, {w1, w2});
+    observe(PathStage::distinct, 0, {w1, w2});
+    EXPECT_EQ(funnel.losses(data), (std::vector<Loss>{Loss::none, Loss::none, Loss::roadmap}));
 }

@@ -2,7 +2,7 @@
 
 /// \file
 /// Where a planner loses a class of paths: for each of a scene's known
-/// classes (gate labels), the first stage of a solve at which no candidate
+/// classes (gate labels), the stage of a solve after which no candidate
 /// path of that class was left.
 
 #include <ctopprm/PathStage.h>
@@ -18,7 +18,10 @@
 
 namespace ctopprm::scene
 {
-    /// The first stage at which a class was missing, in the order a solve runs them.
+    /// The stage that dropped a class's last candidate path for good, in the
+    /// order a solve runs them. A class missing from the raw paths and back
+    /// after the shortening (a raw path through a cluster twice, shortened into
+    /// the class) was not lost.
     enum class Loss
     {
         roadmap,    ///< no start-goal path of the roadmap has the class's label
@@ -51,7 +54,7 @@ namespace ctopprm::scene
         /// Records the gate labels of the paths at each stage; keeps a reference to this funnel.
         PathsObserver observer();
 
-        /// For each of the scene's classes, in its order, the first loss.
+        /// For each of the scene's classes, in its order, where it was lost.
         std::vector<Loss> losses(const ompl::base::PlannerData &roadmap) const;
 
     private:
