@@ -91,7 +91,8 @@ namespace
 
         std::vector<GraphPath> search() const
         {
-            return findSimplePaths(graph, settings.kappaP * shortest->length, settings.maxRawPaths, never);
+            return findGraphPaths(graph, settings.kappaP * shortest->length, settings.maxRawPaths,
+                                  settings.clusterRevisits != 0 ? Revisits::one : Revisits::none, never);
         }
 
         FilterSettings filterSettings() const

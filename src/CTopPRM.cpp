@@ -73,8 +73,9 @@ namespace ctopprm
         // The cluster graph has portals: a branch is measured through the
         // bridges between its clusters, not through their centroids.
         std::vector<ompl::geometric::PathGeometric> raw;
-        for (const auto &graphPath : findSimplePaths(run_->clusterGraph, settings_.kappaP * run_->shortest->length,
-                                                     settings_.maxRawPaths, context.ptc))
+        const auto revisits = settings_.clusterRevisits != 0 ? Revisits::one : Revisits::none;
+        for (const auto &graphPath : findGraphPaths(run_->clusterGraph, settings_.kappaP * run_->shortest->length,
+                                                    settings_.maxRawPaths, revisits, context.ptc))
             raw.push_back(assemblePath(si_, run_->clusterGraph, graphPath));
         return raw;
     }

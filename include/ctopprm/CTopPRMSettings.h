@@ -30,6 +30,13 @@ namespace ctopprm
         /// before it is filtered, so this bounds the filtering time (about 5 ms a
         /// path in the building, measured in docs/benchmarks.md).
         unsigned int maxRawPaths{500};
+        /// 0: the search returns the simple paths of the cluster graph, as the
+        /// paper. 1: then also the paths that pass one cluster twice, at most
+        /// as many again: a cluster that spans a window is left and re-entered
+        /// by a way round through another window. More classes on the
+        /// windows maps with three windows in a wall, at the price of more
+        /// raw paths to filter (docs/benchmarks.md, "Paths through a cluster twice").
+        unsigned int clusterRevisits{1};
         /// 0: one pass, as the paper. 1: anytime - while the termination
         /// condition leaves time after a pass, grow the roadmap by `samples`
         /// more vertices, cluster and search it again, and merge the new
@@ -57,6 +64,7 @@ namespace ctopprm
             visit(SettingField<S, unsigned int>{"min_clusters", &S::minClusters, 2, 1e5, "2:1:100"});
             visit(SettingField<S, double>{"kappa_p", &S::kappaP, 1, 100, "1.:0.1:5."});
             visit(SettingField<S, unsigned int>{"max_raw_paths", &S::maxRawPaths, 1, 1e6, "10:10:100000"});
+            visit(SettingField<S, unsigned int>{"cluster_revisits", &S::clusterRevisits, 0, 1, "0:1:1"});
             visit(SettingField<S, unsigned int>{"anytime", &S::anytime, 0, 1, "0:1:1"});
             visit(SettingField<S, unsigned int>{"max_rounds", &S::maxRounds, 0, 1e6, "0:1:100"});
         }

@@ -32,8 +32,8 @@ namespace ctopprm
     {
         const auto search = graph_->toPathGraph();
         std::vector<ompl::geometric::PathGeometric> raw;
-        for (const auto &p :
-             findSimplePaths(search, std::numeric_limits<double>::infinity(), settings_.maxRawPaths, context.ptc))
+        for (const auto &p : findGraphPaths(search, std::numeric_limits<double>::infinity(), settings_.maxRawPaths,
+                                            Revisits::none, context.ptc))
             raw.push_back(assemblePath(si_, search, p));
         return raw;
     }

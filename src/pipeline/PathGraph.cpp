@@ -1,5 +1,6 @@
 #include "pipeline/PathGraph.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -18,19 +19,26 @@ namespace ctopprm
                 , maxLength_(maxLength)
                 , maxPaths_(maxPaths)
                 , ptc_(ptc)
-                , onPath_(boost::num_vertices(graph.graph), false)
+                , visits_(boost::num_vertices(graph.graph), 0)
             {}
 
-            std::vector<GraphPath> run(std::size_t start)
+            std::vector<GraphPath> run(std::size_t start, Revisits revisits)
             {
                 current_.vertices.push_back(start);
-                onPath_[start] = true;
+                visits_[start] = 2;
+                limit_ = maxPaths_;
                 expand(start, paths_.startState);
+                if (revisits == Revisits::one)
+                {
+                    revisitsAllowed_ = 1;
+                    limit_ = std::min(maxPaths_, 2 * found_.size());
+                    expand(start, paths_.startState);
+                }
                 return std::move(found_);
             }
 
         private:
-            bool done() const { return found_.size() >= maxPaths_ || ptc_; }
+            bool done() const { return found_.size() >= limit_ || ptc_; }
 
             /// The length of the path so far continued along \p e to \p next,
             /// the last point measured from being \p from (with portals).
@@ -54,7 +62,11 @@ namespace ctopprm
                     if (done())
                         return;
                     const std::size_t next = boost::target(e, graph_);
-                    if (onPath_[next])
+                    const PathGraphEdge *edge = &graph_[e];
+                    // The start is never revisited; the goal ends a branch.
+                    const bool revisit = visits_[next] > 0;
+                    if (visits_[next] >= 2 || (revisit && revisits_ >= revisitsAllowed_) ||
+                        std::find(usedEdges_.begin(), usedEdges_.end(), edge) != usedEdges_.end())
                         continue;
                     const double length = extended(e, next, from);
                     if (length > maxLength_)
@@ -63,12 +75,19 @@ namespace ctopprm
                     const double before = current_.length;
                     current_.length = length;
                     if (next == goal_)
-                        found_.push_back(current_);
+                    {
+                        if (revisits_ == revisitsAllowed_)
+                            found_.push_back(current_);
+                    }
                     else
                     {
-                        onPath_[next] = true;
+                        ++visits_[next];
+                        revisits_ += revisit;
+                        usedEdges_.push_back(edge);
                         expand(next, graph_[e].portal ? graph_[e].portal->get() : nullptr);
-                        onPath_[next] = false;
+                        usedEdges_.pop_back();
+                        revisits_ -= revisit;
+                        --visits_[next];
                     }
                     current_.length = before;
                     current_.vertices.pop_back();
@@ -81,21 +100,25 @@ namespace ctopprm
             double maxLength_;
             std::size_t maxPaths_;
             const ompl::base::PlannerTerminationCondition &ptc_;
-            std::vector<bool> onPath_;
+            std::vector<int> visits_;
+            int revisits_{0};        ///< vertices on the current path twice
+            int revisitsAllowed_{0}; ///< in this round: 0, then 1; a path is kept with exactly this many
+            std::size_t limit_{0};
+            std::vector<const PathGraphEdge *> usedEdges_;
             GraphPath current_;
             std::vector<GraphPath> found_;
         };
     } // namespace
 
-    std::vector<GraphPath> findSimplePaths(const PathGraph &graph, double maxLength, std::size_t maxPaths,
-                                           const ompl::base::PlannerTerminationCondition &ptc)
+    std::vector<GraphPath> findGraphPaths(const PathGraph &graph, double maxLength, std::size_t maxPaths,
+                                          Revisits revisits, const ompl::base::PlannerTerminationCondition &ptc)
     {
         const auto vertices = boost::num_vertices(graph.graph);
         if (graph.start >= vertices || graph.goal >= vertices)
-            throw std::invalid_argument("findSimplePaths: start " + std::to_string(graph.start) + " or goal " +
+            throw std::invalid_argument("findGraphPaths: start " + std::to_string(graph.start) + " or goal " +
                                         std::to_string(graph.goal) + " is not one of the graph's " +
                                         std::to_string(vertices) + " vertices");
-        return Search(graph, maxLength, maxPaths, ptc).run(graph.start);
+        return Search(graph, maxLength, maxPaths, ptc).run(graph.start, revisits);
     }
 
     ompl::geometric::PathGeometric assemblePath(const ompl::base::SpaceInformationPtr &si, const PathGraph &graph,

@@ -42,24 +42,38 @@ namespace ctopprm
         ompl::base::SpaceInformationPtr si;
     };
 
-    /// A simple path of a path graph, as vertex indices, and its length.
+    /// A start-goal path of a path graph, as vertex indices, and its length.
     struct GraphPath
     {
         std::vector<std::size_t> vertices;
         double length{0.0};
     };
 
-    /// findDistinctPaths of Algorithm 1: a depth-first search for the simple
-    /// paths from \p graph's start to its goal no longer than \p maxLength. A
-    /// path's visited set is its own, so a vertex is reused on other branches;
-    /// reaching the goal ends a branch; every hop's length is counted, the
-    /// last one included. A graph with portals measures a path by the
-    /// polyline from its start state through the portals of its edges to its
-    /// goal state: nearer the length of the path once shortened than the sum
-    /// of the edge paths, which detour through every vertex (every centroid).
-    /// start != goal. Stops after \p maxPaths paths or when \p ptc fires.
-    std::vector<GraphPath> findSimplePaths(const PathGraph &graph, double maxLength, std::size_t maxPaths,
-                                           const ompl::base::PlannerTerminationCondition &ptc);
+    /// Which start-goal paths findGraphPaths() returns.
+    enum class Revisits
+    {
+        /// The simple paths, as the paper's search.
+        none,
+        /// The simple paths, then those that pass one vertex twice through four
+        /// different edges, as many again at most. A cluster that spans a
+        /// narrow passage (a window) touches both its sides, and a way round
+        /// through another passage then leaves and re-enters it: no simple
+        /// path of the cluster graph has that class (docs/algorithm.md).
+        one
+    };
+
+    /// findDistinctPaths of Algorithm 1: a depth-first search for the paths
+    /// (as \p revisits says) from \p graph's start to its goal no longer than
+    /// \p maxLength. A path's visited set is its own, so a vertex is reused on
+    /// other branches; reaching the goal ends a branch; every hop's length is
+    /// counted, the last one included. A graph with portals measures a path
+    /// by the polyline from its start state through the portals of its edges
+    /// to its goal state: nearer the length of the path once shortened than
+    /// the sum of the edge paths, which detour through every vertex (every
+    /// centroid). start != goal. Stops after \p maxPaths paths or when \p ptc
+    /// fires.
+    std::vector<GraphPath> findGraphPaths(const PathGraph &graph, double maxLength, std::size_t maxPaths,
+                                          Revisits revisits, const ompl::base::PlannerTerminationCondition &ptc);
 
     /// The state-space path of \p graphPath: its edges' paths joined end to end.
     ompl::geometric::PathGeometric assemblePath(const ompl::base::SpaceInformationPtr &si, const PathGraph &graph,

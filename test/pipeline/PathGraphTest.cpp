@@ -47,7 +47,7 @@ namespace
 
 TEST(PathGraph, FindsEverySimplePathWithinTheBound)
 {
-    const auto paths = findSimplePaths(diamond(), 100.0, 1000, never);
+    const auto paths = findGraphPaths(diamond(), 100.0, 1000, Revisits::none, never);
     const std::multiset<std::vector<std::size_t>> expected{{0, 2, 1}, {0, 3, 1}, {0, 1}, {0, 2, 3, 1}, {0, 3, 2, 1}};
     EXPECT_EQ(routes(paths), expected);
     for (const auto &p : paths)
@@ -58,14 +58,14 @@ TEST(PathGraph, FindsEverySimplePathWithinTheBound)
 TEST(PathGraph, LengthBoundCountsTheFinalHop)
 {
     // Bound 3.5: 0-2-1 (2) passes; 0-3-1 (4) fails only on its final hop; 0-1 (5) fails.
-    const auto paths = findSimplePaths(diamond(), 3.5, 1000, never);
+    const auto paths = findGraphPaths(diamond(), 3.5, 1000, Revisits::none, never);
     EXPECT_EQ(routes(paths), (std::multiset<std::vector<std::size_t>>{{0, 2, 1}}));
 }
 
 TEST(PathGraph, KeepsSearchingSiblingsAfterReachingTheGoal)
 {
     // Reaching the goal from 2 must not end the search at 2's other neighbours.
-    const auto paths = findSimplePaths(diamond(), 4.0, 1000, never);
+    const auto paths = findGraphPaths(diamond(), 4.0, 1000, Revisits::none, never);
     EXPECT_EQ(routes(paths),
               (std::multiset<std::vector<std::size_t>>{{0, 2, 1}, {0, 3, 1}, {0, 2, 3, 1}, {0, 3, 2, 1}}));
 }
@@ -76,7 +76,7 @@ TEST(PathGraph, SearchesFromTheGraphsOwnStartAndGoal)
     g.start = 2;
     g.goal = 3;
     // 2-3, 2-0-3, 2-1-3, 2-0-1-3, 2-1-0-3.
-    EXPECT_EQ(routes(findSimplePaths(g, 100.0, 1000, never)),
+    EXPECT_EQ(routes(findGraphPaths(g, 100.0, 1000, Revisits::none, never)),
               (std::multiset<std::vector<std::size_t>>{{2, 3}, {2, 0, 3}, {2, 1, 3}, {2, 0, 1, 3}, {2, 1, 0, 3}}));
 }
 
@@ -99,15 +99,15 @@ TEST(PathGraph, MeasuresAGraphWithPortalsThroughThem)
     boost::add_edge(0, 2, PathGraphEdge{nullptr, 10.0, portal(2)}, g.graph);
     boost::add_edge(2, 1, PathGraphEdge{nullptr, 10.0, portal(3)}, g.graph);
     // Through the portals: 1 + 2 + 1 = 4, not 20.
-    const auto paths = findSimplePaths(g, 4.5, 10, never);
+    const auto paths = findGraphPaths(g, 4.5, 10, Revisits::none, never);
     ASSERT_EQ(paths.size(), 1u);
     EXPECT_DOUBLE_EQ(paths[0].length, 4.0);
-    EXPECT_TRUE(findSimplePaths(g, 3.9, 10, never).empty());
+    EXPECT_TRUE(findGraphPaths(g, 3.9, 10, Revisits::none, never).empty());
 }
 
 TEST(PathGraph, StopsAtTheRawPathLimit)
 {
-    EXPECT_EQ(findSimplePaths(diamond(), 100.0, 2, never).size(), 2u);
+    EXPECT_EQ(findGraphPaths(diamond(), 100.0, 2, Revisits::none, never).size(), 2u);
 }
 
 TEST(PathGraph, AssemblesEdgePathsReversingThoseStoredBackwards)
@@ -133,5 +133,35 @@ TEST(PathGraph, AssemblesEdgePathsReversingThoseStoredBackwards)
 TEST(PathGraph, RefusesAGraphWithoutItsStartAndGoal)
 {
     const PathGraph empty;
-    EXPECT_THROW(findSimplePaths(empty, 10.0, 10, ompl::base::plannerNonTerminatingCondition()), std::invalid_argument);
+    EXPECT_THROW(findGraphPaths(empty, 10.0, 10, Revisits::none, ompl::base::plannerNonTerminatingCondition()),
+                 std::invalid_argument);
+}
+
+TEST(PathGraph, PassesOneVertexTwiceOnlyWhenAskedAndAfterTheSimplePaths)
+{
+    //  start 0 - hub 2 - goal 1, and a loop 2 - 3 - 4 - 2 (unit edges): the
+    //  only simple path is 0-2-1; 0-2-3-4-2-1 and 0-2-4-3-2-1 pass the hub
+    //  twice through four different edges.
+    PathGraph g;
+    g.graph = PathGraph::Graph(5);
+    g.start = 0;
+    g.goal = 1;
+    for (const auto &[a, b] : std::vector<std::pair<std::size_t, std::size_t>>{{0, 2}, {2, 1}, {2, 3}, {3, 4}, {4, 2}})
+        boost::add_edge(a, b, PathGraphEdge{nullptr, 1.0}, g.graph);
+    EXPECT_EQ(routes(findGraphPaths(g, 100.0, 1000, Revisits::none, never)),
+              (std::multiset<std::vector<std::size_t>>{{0, 2, 1}}));
+    // As many again at most: one simple path, so one that revisits.
+    const auto once = findGraphPaths(g, 100.0, 1000, Revisits::one, never);
+    ASSERT_EQ(once.size(), 2u);
+    EXPECT_EQ(once[0].vertices, (std::vector<std::size_t>{0, 2, 1}));
+    EXPECT_EQ(once[1].vertices.size(), 6u);
+    EXPECT_EQ(once[1].vertices[1], 2u);
+    EXPECT_EQ(once[1].vertices[4], 2u);
+    EXPECT_DOUBLE_EQ(once[1].length, 5.0);
+    // Within the bound only.
+    EXPECT_EQ(findGraphPaths(g, 4.9, 1000, Revisits::one, never).size(), 1u);
+    // A second simple path (0-1) doubles the allowance: both loops fit.
+    boost::add_edge(0, 1, PathGraphEdge{nullptr, 10.0}, g.graph);
+    EXPECT_EQ(routes(findGraphPaths(g, 100.0, 1000, Revisits::one, never)),
+              (std::multiset<std::vector<std::size_t>>{{0, 2, 1}, {0, 1}, {0, 2, 3, 4, 2, 1}, {0, 2, 4, 3, 2, 1}}));
 }
