@@ -128,7 +128,7 @@ namespace ctopprm
                 shortened.push_back(shortenPath(p, settings.uvdResolution, ptc));
             }
             observe(PathStage::shortened, round, shortened);
-            pruneLong(shortened, settings.kappaS);
+            pruneLong(shortened, round > 1 ? settings.kappaS : firstPruneSlack * settings.kappaS);
             observe(PathStage::pruned, round, shortened);
             auto kept = keepDistinct(std::move(shortened), settings.uvdResolution, ptc, statistics);
             // An interrupted second round may have lost classes the first one kept.

@@ -18,12 +18,19 @@ namespace ctopprm
         double uvdResolution{}; ///< Delta d of shortening and of the UVD check, resolved (> 0)
     };
 
+    /// The first round prunes at this many times kappa_s x the shortest, the
+    /// second at kappa_s itself: the second shortening still shortens, and a
+    /// class within kappa_s once shortened twice (1s-3-1s's third, 1.72x the
+    /// shortest against 1.8) was dropped in 17 of 100 runs by the first
+    /// prune; with 1.1, in 5 (docs/benchmarks.md, "The first prune").
+    constexpr double firstPruneSlack = 1.1;
+
     /// The post-processing CTopPRM shares with the paper's comparison methods
     /// (Algorithm 1, filterPaths): two rounds of shorten -> prune by kappa_s
-    /// -> keep the shortest path of each UVD class; the result is sorted
-    /// shortest first, pairwise not UVD-deformable, and none is longer than
-    /// kappaS x the first. Its UVD checks are counted in \p statistics; \p observer,
-    /// when set, sees the paths after each step of each round.
+    /// (the first by firstPruneSlack x kappa_s) -> keep the shortest path of
+    /// each UVD class; the result is sorted shortest first, pairwise not
+    /// UVD-deformable, and none is longer than kappaS x the first. Its UVD checks are counted in \p statistics; \p
+    /// observer, when set, sees the paths after each step of each round.
     ///
     /// When \p ptc fires it returns the paths that had passed the filter so
     /// far (distinct, sorted), possibly none.

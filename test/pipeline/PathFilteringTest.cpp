@@ -127,3 +127,24 @@ TEST(PathFiltering, MergeClassesPrunesToKappaSOfTheNewShortest)
     ASSERT_EQ(merged.size(), 1u);
     EXPECT_NEAR(merged[0].length(), lowShort.length(), 1e-12);
 }
+
+TEST(PathFiltering, TheFirstRoundPrunesWithSlackAndTheSecondAtKappaS)
+{
+    //  A block from y = 2.5 to 4.5 and start and goal at y = 3: below it a
+    //  taut path of length 6.25, above it one of 7.61, 1.22x as long. With
+    //  kappa_s 1.15 the first round (1.15 x 1.1 = 1.265) keeps both, the
+    //  second drops the upper one.
+    const auto si = test::planarWorld(8, 6, {{2, 2.5, 6, 4.5}}, 0.0005);
+    const auto low = test::polyline(si, {{1, 3}, {2, 2.45}, {6, 2.45}, {7, 3}});
+    const auto high = test::polyline(si, {{1, 3}, {2, 4.55}, {6, 4.55}, {7, 3}});
+    std::vector<std::size_t> prunedCounts;
+    const PathsObserver observer = [&](PathStage stage, unsigned int, const auto &paths) {
+        if (stage == PathStage::pruned)
+            prunedCounts.push_back(paths.size());
+    };
+    PlannerStatistics statistics;
+    const auto kept = filterPaths({high, low}, filter(1.15, 0.01), never, statistics, observer);
+    EXPECT_EQ(prunedCounts, (std::vector<std::size_t>{2, 1}));
+    ASSERT_EQ(kept.size(), 1u);
+    EXPECT_LT(kept[0].length(), 6.3);
+}
