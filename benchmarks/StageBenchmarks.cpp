@@ -60,8 +60,8 @@ namespace
             shortest = shortestPath(*roadmap, roadmap->start(), roadmap->goal(), never);
             paths = std::make_unique<ConnectionPaths>(*roadmap, resolution, statistics);
             clustering = refineClusters(*roadmap, *paths, refinementSettings(settings), never);
-            graph =
-                buildClusterGraph(*roadmap, clustering, findConnections(roadmap->graph(), clustering), *paths, never);
+            graph = buildClusterGraph(*roadmap, clustering, findConnections(roadmap->graph(), clustering, never),
+                                      *paths, never);
             for (const auto &p : search())
                 raw.push_back(assemblePath(space.si, graph, p));
             distinct = filterPaths(raw, filterSettings(), never, statistics);

@@ -63,9 +63,9 @@ namespace ctopprm
             run_->clusterGraph = {};
             return;
         }
-        run_->clusterGraph =
-            buildClusterGraph(run_->roadmap, run_->clustering, findConnections(run_->roadmap.graph(), run_->clustering),
-                              connectionPaths, context.ptc);
+        run_->clusterGraph = buildClusterGraph(run_->roadmap, run_->clustering,
+                                               findConnections(run_->roadmap.graph(), run_->clustering, context.ptc),
+                                               connectionPaths, context.ptc);
     }
 
     std::vector<ompl::geometric::PathGeometric> CTopPRM::findRawPaths(const SolveContext &context)

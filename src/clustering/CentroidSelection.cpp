@@ -103,10 +103,10 @@ namespace ctopprm
         };
         while (clustering.clusterCount() < settings.maxClusters && !ptc)
         {
-            const auto connections = findConnections(graph, clustering, bridgeDistance);
+            const auto connections = findConnections(graph, clustering, ptc, bridgeDistance);
             auto centroid = chooseCentroid(connections, clustering, connectionDeformable);
             if (!centroid && !ptc)
-                centroid = chooseCycleCentroid(longestCycles(graph, clustering), clustering, cycleDeformable);
+                centroid = chooseCycleCentroid(longestCycles(graph, clustering, ptc), clustering, cycleDeformable);
             if (!centroid && !ptc && clustering.clusterCount() < settings.minClusters)
                 centroid = chooseLongestConnectionCentroid(connections, clustering);
             if (!centroid || ptc)

@@ -80,12 +80,16 @@ namespace ctopprm
     }
 
     std::vector<Connection> findConnections(const RoadmapGraph &graph, const Clustering &c,
+                                            const ompl::base::PlannerTerminationCondition &ptc,
                                             const BridgeDistance &bridgeDistance)
     {
         std::map<std::pair<int, int>, Connection> pairs;
         std::map<std::pair<int, int>, std::vector<ClusterBridge>> bridges;
+        PeriodicCheck stop(ptc, 256);
         for (const auto e : boost::make_iterator_range(boost::edges(graph)))
         {
+            if (stop.fired())
+                return {};
             Vertex u = boost::source(e, graph);
             Vertex v = boost::target(e, graph);
             if (c.cluster[u] == Clustering::unreached || c.cluster[v] == Clustering::unreached ||
@@ -161,11 +165,15 @@ namespace ctopprm
         }
     } // namespace
 
-    std::vector<ClusterCycle> longestCycles(const RoadmapGraph &graph, const Clustering &c)
+    std::vector<ClusterCycle> longestCycles(const RoadmapGraph &graph, const Clustering &c,
+                                            const ompl::base::PlannerTerminationCondition &ptc)
     {
         std::vector<std::optional<ClusterCycle>> best(c.clusterCount());
+        PeriodicCheck stop(ptc, 64);
         for (const auto e : boost::make_iterator_range(boost::edges(graph)))
         {
+            if (stop.fired())
+                return {};
             const Vertex u = boost::source(e, graph);
             const Vertex v = boost::target(e, graph);
             const int k = c.cluster[u];

@@ -59,12 +59,14 @@ namespace ctopprm
     using BridgeDistance = std::function<double(const ClusterBridge &, const ClusterBridge &)>;
 
     /// Every pair of touching clusters, ordered by (a, b), from the final
-    /// distances (never tentative ones). With \p bridgeDistance, a pair whose
+    /// distances (never tentative ones); nothing when \p ptc fires first (a
+    /// large roadmap's edges take ms). With \p bridgeDistance, a pair whose
     /// bridge farthest from its P_min is neither P_min nor P_max is listed a
     /// second time, with that bridge as its longest: two clusters that touch
     /// through two windows of similar cost may have P_min and P_max in one
     /// window (a departure from the paper, docs/algorithm.md).
     std::vector<Connection> findConnections(const RoadmapGraph &graph, const Clustering &clustering,
+                                            const ompl::base::PlannerTerminationCondition &ptc,
                                             const BridgeDistance &bridgeDistance = {});
 
     /// The roadmap vertices of a bridge's path: centroid a ... u, v ... centroid b.
@@ -81,8 +83,10 @@ namespace ctopprm
         double length; ///< of the cycle: distance(u) + |uv| + distance(v) - 2 distance(their last common tree vertex)
     };
 
-    /// For each cluster that has one, its longest cycle, in cluster order.
-    std::vector<ClusterCycle> longestCycles(const RoadmapGraph &graph, const Clustering &clustering);
+    /// For each cluster that has one, its longest cycle, in cluster order;
+    /// nothing when \p ptc fires first (O(edges x tree depth)).
+    std::vector<ClusterCycle> longestCycles(const RoadmapGraph &graph, const Clustering &clustering,
+                                            const ompl::base::PlannerTerminationCondition &ptc);
 
     /// The two tree paths of \p cycle: centroid ... u, v and centroid ... v.
     std::pair<std::vector<Vertex>, std::vector<Vertex>> cyclePaths(const Clustering &clustering,

@@ -1,5 +1,7 @@
 #include "pipeline/NeighbourIndex.h"
 
+#include "pipeline/Capacity.h"
+
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
 #include <nanoflann.hpp>
@@ -32,6 +34,8 @@ namespace ctopprm
             full_.push_back(std::make_unique<Tree>(coordinates_, dimension_, tailBegin_, chunk));
             tailBegin_ += chunk;
         }
+
+        void reserve(std::size_t count) { reserveMore(coordinates_, count * dimension_); }
 
         void nearestK(std::size_t v, std::size_t k, std::vector<Vertex> &out)
         {
@@ -135,6 +139,12 @@ namespace ctopprm
             kd_->add(roadmap_.state(v)->as<ompl::base::RealVectorStateSpace::StateType>()->values);
         else
             gnat_->add(v);
+    }
+
+    void NeighbourIndex::reserve(std::size_t count)
+    {
+        if (kd_)
+            kd_->reserve(count);
     }
 
     void NeighbourIndex::nearestK(Vertex v, std::size_t k, std::vector<Vertex> &out)

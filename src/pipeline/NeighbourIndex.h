@@ -26,6 +26,8 @@ namespace ctopprm
         /// Adds roadmap vertex \p v. Vertices are added in index order, each
         /// once, from 0; std::invalid_argument otherwise.
         void add(Vertex v);
+        /// Room for \p count more vertices (see Roadmap::reserve).
+        void reserve(std::size_t count);
         /// The \p k indexed vertices nearest \p v (an indexed vertex, so \p v
         /// itself is among them), nearest first, into \p out.
         void nearestK(Vertex v, std::size_t k, std::vector<Vertex> &out);

@@ -1,5 +1,6 @@
 #include "pipeline/Roadmap.h"
 
+#include "pipeline/Capacity.h"
 #include "pipeline/CheckCounts.h"
 #include "pipeline/NeighbourIndex.h"
 #include "pipeline/PeriodicCheck.h"
@@ -34,15 +35,12 @@ namespace ctopprm
         return boost::add_vertex(RoadmapVertex{si_->cloneState(state)}, graph_);
     }
 
-    void Roadmap::reserve(std::size_t count)
+    void Roadmap::reserve(std::size_t vertices, std::size_t edges)
     {
-        // Boost.Graph offers no reserve; m_vertices is the public vertex
-        // vector of its vecS graphs. Capacity at least doubles, so growing in
-        // many small batches moves each vertex O(1) times.
-        auto &vertices = graph_.m_vertices;
-        const std::size_t needed = vertices.size() + count;
-        if (needed > vertices.capacity())
-            vertices.reserve(std::max(needed, 2 * vertices.capacity()));
+        // Boost.Graph offers no reserve; m_vertices and m_edges are the public
+        // vertex and edge vectors of its vecS graphs.
+        reserveMore(graph_.m_vertices, vertices);
+        reserveMore(graph_.m_edges, edges);
     }
 
     void Roadmap::addEdge(Vertex u, Vertex v)
@@ -135,7 +133,14 @@ namespace ctopprm
         const Vertex first = roadmap_.vertexCount();
         ompl::base::State *candidate = si->allocState();
         auto budget = static_cast<unsigned long long>(count) * settings_.samplingAttempts;
-        roadmap_.reserve(count);
+        // Reserved, not filled: the pages of a large roadmap's storage are
+        // touched one vertex at a time, so no resize or reallocation of
+        // hundreds of thousands of entries keeps the termination condition
+        // waiting (15 ms at 500,000 vertices).
+        roadmap_.reserve(count, static_cast<std::size_t>(count) * settings_.neighbours);
+        neighbours_->index.reserve(count);
+        auto &tried = neighbours_->tried;
+        reserveMore(tried, count);
         while (roadmap_.vertexCount() - first < count && sampleValid(sampler_, *si, candidate, budget, ptc))
             neighbours_->index.add(roadmap_.addVertex(candidate));
         si->freeState(candidate);
@@ -143,11 +148,10 @@ namespace ctopprm
         // Every vertex not yet joined tries its k nearest, so the first batch
         // joins each sample (start and goal too) to its own nearest neighbours
         // as the paper's roadmap does.
-        auto &tried = neighbours_->tried;
-        tried.resize(roadmap_.vertexCount());
         for (; joined_ < roadmap_.vertexCount() && !ptc; ++joined_)
         {
             const Vertex v = joined_;
+            tried.emplace_back();
             auto &near = tried[v];
             neighbours_->index.nearestK(v, settings_.neighbours + 1, near);
             near.erase(std::remove(near.begin(), near.end(), v), near.end());

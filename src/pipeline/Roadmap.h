@@ -46,11 +46,12 @@ namespace ctopprm
 
         /// Adds a copy of \p state.
         Vertex addVertex(const ompl::base::State *state);
-        /// Room for \p count more vertices, so adding them never moves the
-        /// vertex list: a move of a large roadmap in the middle of sampling
-        /// is a pause of many ms (131,000 vertices: 15 ms, most of it page
-        /// faults) that no termination condition can cut.
-        void reserve(std::size_t count);
+        /// Room for \p vertices more vertices and \p edges more edges, so adding
+        /// them never moves the vertex or edge list: a move of a large roadmap
+        /// in the middle of sampling or joining is a pause of many ms (131,000
+        /// vertices: 15 ms, most of it page faults) that no termination
+        /// condition can cut.
+        void reserve(std::size_t vertices, std::size_t edges);
         /// Adds an edge of the state-space length of u-v; the caller has checked the motion.
         void addEdge(Vertex u, Vertex v);
 

@@ -16,7 +16,7 @@ TEST(ClusterGraph, JoinsTouchingClustersByTheirShortestConnection)
     PlannerStatistics statistics;
     ConnectionPaths paths(*w.roadmap, 0.05, statistics);
     const auto graph =
-        buildClusterGraph(*w.roadmap, clustering, findConnections(w.roadmap->graph(), clustering), paths, never);
+        buildClusterGraph(*w.roadmap, clustering, findConnections(w.roadmap->graph(), clustering, never), paths, never);
     ASSERT_EQ(boost::num_vertices(graph.graph), 2u);
     ASSERT_EQ(boost::num_edges(graph.graph), 1u);
     EXPECT_EQ(graph.start, 0u);
@@ -39,7 +39,7 @@ TEST(ClusterGraph, StartAndGoalAreTheClustersOfTheRoadmapsStartAndGoal)
     PlannerStatistics statistics;
     ConnectionPaths paths(*w.roadmap, 0.05, statistics);
     const auto graph =
-        buildClusterGraph(*w.roadmap, clustering, findConnections(w.roadmap->graph(), clustering), paths, never);
+        buildClusterGraph(*w.roadmap, clustering, findConnections(w.roadmap->graph(), clustering, never), paths, never);
     EXPECT_EQ(graph.start, 1u);
     EXPECT_EQ(graph.goal, 0u);
 }

@@ -119,7 +119,7 @@ TEST(Clustering, FindsShortestAndLongestConnectionBetweenTwoClusters)
     const auto c = clusterRoadmap(g, {0, 3}, ompl::base::plannerNonTerminatingCondition());
     // Distances from {0, 3}: 1:1 (c0), 2:1 (c1), 5:1 (c0), 4:4 (c1, via 3).
     EXPECT_EQ(c.cluster, (std::vector<int>{0, 0, 1, 1, 1, 0}));
-    const auto connections = findConnections(g, c);
+    const auto connections = findConnections(g, c, ompl::base::plannerNonTerminatingCondition());
     ASSERT_EQ(connections.size(), 1u);
     const auto &k = connections.front();
     EXPECT_EQ(k.a, 0);
@@ -141,7 +141,7 @@ TEST(Clustering, LeavesUnreachableVerticesOutOfEveryCluster)
     boost::add_edge(0, 1, RoadmapEdge{1.0}, g);
     const auto c = clusterRoadmap(g, {0}, ompl::base::plannerNonTerminatingCondition());
     EXPECT_EQ(c.cluster, (std::vector<int>{0, 0, Clustering::unreached, Clustering::unreached}));
-    EXPECT_TRUE(findConnections(g, c).empty());
+    EXPECT_TRUE(findConnections(g, c, ompl::base::plannerNonTerminatingCondition()).empty());
 }
 
 //  One cluster round a ring: centroid 0, tree 0-1-2-3 and 0-5-4, and the
@@ -165,7 +165,7 @@ TEST(Clustering, FindsTheLongestCycleOfEachCluster)
     edge(1, 6, 1);
     const auto c = clusterRoadmap(g, {0}, ompl::base::plannerNonTerminatingCondition());
     // Distances: 3 is 3 away both ways; the tree reaches it via 2 (found first).
-    const auto cycles = longestCycles(g, c);
+    const auto cycles = longestCycles(g, c, ompl::base::plannerNonTerminatingCondition());
     ASSERT_EQ(cycles.size(), 1u);
     EXPECT_EQ(cycles[0].cluster, 0);
     // The ring: 1 + 1 + 1 + 2 + 1 + 1 = 7, whichever way the tree runs.
@@ -184,7 +184,9 @@ TEST(Clustering, ATreeHasNoCycle)
     boost::add_edge(1, 2, RoadmapEdge{1.0}, g);
     boost::add_edge(2, 3, RoadmapEdge{1.0}, g);
     // An edge between two clusters closes no cycle inside either.
-    EXPECT_TRUE(longestCycles(g, clusterRoadmap(g, {0, 3}, ompl::base::plannerNonTerminatingCondition())).empty());
+    EXPECT_TRUE(longestCycles(g, clusterRoadmap(g, {0, 3}, ompl::base::plannerNonTerminatingCondition()),
+                              ompl::base::plannerNonTerminatingCondition())
+                    .empty());
 }
 
 //  Two clusters that touch through three bridges: 1-2 (cost 3), 6-7 (cost 4),
@@ -199,14 +201,14 @@ TEST(Clustering, ListsAPairAgainWithItsBridgeFarthestFromPMin)
     const auto c = clusterRoadmap(g, {0, 3}, ompl::base::plannerNonTerminatingCondition());
     // Far means: the bridge's cluster-0 end is 6.
     const BridgeDistance distance = [](const ClusterBridge &, const ClusterBridge &b) { return b.u == 6 ? 1.0 : 0.0; };
-    const auto connections = findConnections(g, c, distance);
+    const auto connections = findConnections(g, c, ompl::base::plannerNonTerminatingCondition(), distance);
     ASSERT_EQ(connections.size(), 2u);
     EXPECT_EQ(connections[0].longest.u, 5u);
     EXPECT_EQ(connections[1].shortest.u, 1u);
     EXPECT_EQ(connections[1].longest.u, 6u);
     EXPECT_DOUBLE_EQ(connections[1].longest.cost, 4.0);
     // Without a distance, one entry per pair.
-    EXPECT_EQ(findConnections(g, c).size(), 1u);
+    EXPECT_EQ(findConnections(g, c, ompl::base::plannerNonTerminatingCondition()).size(), 1u);
 }
 
 TEST(Clustering, StopsWhenTheTimeIsUpLeavingVerticesUnreached)

@@ -16,7 +16,7 @@ namespace
         test::DiamondRoadmap w;
         Clustering clustering = clusterRoadmap(w.roadmap->graph(), {w.roadmap->start(), w.roadmap->goal()},
                                                ompl::base::plannerNonTerminatingCondition());
-        std::vector<Connection> connections = findConnections(w.roadmap->graph(), clustering);
+        std::vector<Connection> connections = findConnections(w.roadmap->graph(), clustering, never);
         PlannerStatistics statistics;
         ConnectionPaths paths{*w.roadmap, 0.05, statistics};
     };
