@@ -1,5 +1,7 @@
 #include "pipeline/PathGraph.h"
 
+#include "pipeline/PeriodicCheck.h"
+
 #include <algorithm>
 #include <stdexcept>
 #include <string>
@@ -8,89 +10,94 @@ namespace ctopprm
 {
     namespace
     {
+        /// Best first: the partial path of least length is extended next, so
+        /// the paths come out shortest first and a search stopped at its cap
+        /// keeps the shortest ones, not those of the first branches tried (a
+        /// depth-first search capped at 500 paths on the poles kept few
+        /// classes). A partial path's length never falls as it grows.
         class Search
         {
         public:
-            Search(const PathGraph &graph, double maxLength, std::size_t maxPaths,
-                   const ompl::base::PlannerTerminationCondition &ptc)
-                : graph_(graph.graph)
-                , paths_(graph)
-                , goal_(graph.goal)
-                , maxLength_(maxLength)
-                , maxPaths_(maxPaths)
-                , ptc_(ptc)
-                , visits_(boost::num_vertices(graph.graph), 0)
+            Search(const PathGraph &graph, double maxLength, const ompl::base::PlannerTerminationCondition &ptc)
+                : graph_(graph.graph), paths_(graph), goal_(graph.goal), maxLength_(maxLength), stop_(ptc, 64)
             {}
 
-            std::vector<GraphPath> run(std::size_t start, Revisits revisits)
+            /// Appends to \p found the paths from \p start that pass exactly
+            /// \p revisits vertices twice, until \p found holds \p limit.
+            void run(std::size_t start, int revisits, std::size_t limit, std::vector<GraphPath> &found)
             {
-                current_.vertices.push_back(start);
-                visits_[start] = 2;
-                limit_ = maxPaths_;
-                expand(start, paths_.startState);
-                if (revisits == Revisits::one)
+                open_.clear();
+                push(Partial{{start}, {}, 0.0, paths_.startState, 0});
+                while (!open_.empty() && found.size() < limit && !stop_.fired())
                 {
-                    revisitsAllowed_ = 1;
-                    limit_ = std::min(maxPaths_, 2 * found_.size());
-                    expand(start, paths_.startState);
+                    std::pop_heap(open_.begin(), open_.end(), later);
+                    Partial partial = std::move(open_.back().second);
+                    open_.pop_back();
+                    if (partial.vertices.back() == goal_)
+                    {
+                        if (partial.revisits == revisits)
+                            found.push_back(GraphPath{std::move(partial.vertices), partial.length});
+                        continue;
+                    }
+                    expand(partial, revisits);
                 }
-                return std::move(found_);
             }
 
         private:
-            bool done() const { return found_.size() >= limit_ || ptc_; }
+            struct Partial
+            {
+                std::vector<std::size_t> vertices;
+                std::vector<const PathGraphEdge *> edges;
+                double length;
+                const ompl::base::State *from; ///< the last portal (with portals)
+                int revisits;                  ///< vertices on it twice
+            };
+            /// (length, order pushed): ties go to the earlier, so the search repeats.
+            using Entry = std::pair<std::pair<double, std::size_t>, Partial>;
 
-            /// The length of the path so far continued along \p e to \p next,
-            /// the last point measured from being \p from (with portals).
-            double extended(const PathGraph::Graph::edge_descriptor &e, std::size_t next,
-                            const ompl::base::State *from) const
+            static bool later(const Entry &a, const Entry &b) { return a.first > b.first; }
+
+            void push(Partial partial)
+            {
+                open_.emplace_back(std::make_pair(partial.length, pushed_++), std::move(partial));
+                std::push_heap(open_.begin(), open_.end(), later);
+            }
+
+            /// The length of \p partial continued along \p e to \p next.
+            double extended(const Partial &partial, const PathGraph::Graph::edge_descriptor &e, std::size_t next) const
             {
                 const auto &edge = graph_[e];
-                if (!edge.portal || paths_.si == nullptr || from == nullptr)
-                    return current_.length + edge.length;
+                if (!edge.portal || paths_.si == nullptr || partial.from == nullptr)
+                    return partial.length + edge.length;
                 const auto *portal = edge.portal->get();
-                double length = current_.length + paths_.si->distance(from, portal);
+                double length = partial.length + paths_.si->distance(partial.from, portal);
                 if (next == goal_)
                     length += paths_.si->distance(portal, paths_.goalState);
                 return length;
             }
 
-            void expand(std::size_t at, const ompl::base::State *from)
+            void expand(const Partial &partial, int revisitsAllowed)
             {
+                const std::size_t at = partial.vertices.back();
                 for (const auto e : boost::make_iterator_range(boost::out_edges(at, graph_)))
                 {
-                    if (done())
-                        return;
                     const std::size_t next = boost::target(e, graph_);
                     const PathGraphEdge *edge = &graph_[e];
                     // The start is never revisited; the goal ends a branch.
-                    const bool revisit = visits_[next] > 0;
-                    if (visits_[next] >= 2 || (revisit && revisits_ >= revisitsAllowed_) ||
-                        std::find(usedEdges_.begin(), usedEdges_.end(), edge) != usedEdges_.end())
+                    const auto visits = std::count(partial.vertices.begin(), partial.vertices.end(), next);
+                    const bool revisit = visits > 0;
+                    if (next == partial.vertices.front() || visits >= 2 ||
+                        (revisit && partial.revisits >= revisitsAllowed) ||
+                        std::find(partial.edges.begin(), partial.edges.end(), edge) != partial.edges.end())
                         continue;
-                    const double length = extended(e, next, from);
+                    const double length = extended(partial, e, next);
                     if (length > maxLength_)
                         continue;
-                    current_.vertices.push_back(next);
-                    const double before = current_.length;
-                    current_.length = length;
-                    if (next == goal_)
-                    {
-                        if (revisits_ == revisitsAllowed_)
-                            found_.push_back(current_);
-                    }
-                    else
-                    {
-                        ++visits_[next];
-                        revisits_ += revisit;
-                        usedEdges_.push_back(edge);
-                        expand(next, graph_[e].portal ? graph_[e].portal->get() : nullptr);
-                        usedEdges_.pop_back();
-                        revisits_ -= revisit;
-                        --visits_[next];
-                    }
-                    current_.length = before;
-                    current_.vertices.pop_back();
+                    Partial longer{partial.vertices, partial.edges, length,
+                                   edge->portal ? edge->portal->get() : nullptr, partial.revisits + (revisit ? 1 : 0)};
+                    longer.vertices.push_back(next);
+                    longer.edges.push_back(edge);
+                    push(std::move(longer));
                 }
             }
 
@@ -98,15 +105,9 @@ namespace ctopprm
             const PathGraph &paths_;
             std::size_t goal_;
             double maxLength_;
-            std::size_t maxPaths_;
-            const ompl::base::PlannerTerminationCondition &ptc_;
-            std::vector<int> visits_;
-            int revisits_{0};        ///< vertices on the current path twice
-            int revisitsAllowed_{0}; ///< in this round: 0, then 1; a path is kept with exactly this many
-            std::size_t limit_{0};
-            std::vector<const PathGraphEdge *> usedEdges_;
-            GraphPath current_;
-            std::vector<GraphPath> found_;
+            PeriodicCheck stop_;
+            std::vector<Entry> open_;
+            std::size_t pushed_{0};
         };
     } // namespace
 
@@ -118,7 +119,12 @@ namespace ctopprm
             throw std::invalid_argument("findGraphPaths: start " + std::to_string(graph.start) + " or goal " +
                                         std::to_string(graph.goal) + " is not one of the graph's " +
                                         std::to_string(vertices) + " vertices");
-        return Search(graph, maxLength, maxPaths, ptc).run(graph.start, revisits);
+        Search search(graph, maxLength, ptc);
+        std::vector<GraphPath> found;
+        search.run(graph.start, 0, maxPaths, found);
+        if (revisits == Revisits::one)
+            search.run(graph.start, 1, std::min(maxPaths, 2 * found.size()), found);
+        return found;
     }
 
     ompl::geometric::PathGeometric assemblePath(const ompl::base::SpaceInformationPtr &si, const PathGraph &graph,

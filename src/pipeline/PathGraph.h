@@ -62,11 +62,13 @@ namespace ctopprm
         one
     };
 
-    /// findDistinctPaths of Algorithm 1: a depth-first search for the paths
-    /// (as \p revisits says) from \p graph's start to its goal no longer than
-    /// \p maxLength. A path's visited set is its own, so a vertex is reused on
-    /// other branches; reaching the goal ends a branch; every hop's length is
-    /// counted, the last one included. A graph with portals measures a path
+    /// findDistinctPaths of Algorithm 1: a search for the paths (as \p
+    /// revisits says) from \p graph's start to its goal no longer than \p
+    /// maxLength, shortest first (best first, where the paper searches depth
+    /// first: a cap of maxPaths then keeps the shortest paths rather than those
+    /// of the first branches; docs/algorithm.md). A path's visited set is its
+    /// own, so a vertex is reused on other paths; reaching the goal ends a
+    /// path; every hop's length is counted, the last one included. A graph with portals measures a path
     /// by the polyline from its start state through the portals of its edges
     /// to its goal state: nearer the length of the path once shortened than
     /// the sum of the edge paths, which detour through every vertex (every

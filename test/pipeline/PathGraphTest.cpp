@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <tuple>
+
 using namespace ctopprm;
 
 namespace
@@ -164,4 +166,25 @@ TEST(PathGraph, PassesOneVertexTwiceOnlyWhenAskedAndAfterTheSimplePaths)
     boost::add_edge(0, 1, PathGraphEdge{nullptr, 10.0}, g.graph);
     EXPECT_EQ(routes(findGraphPaths(g, 100.0, 1000, Revisits::one, never)),
               (std::multiset<std::vector<std::size_t>>{{0, 2, 1}, {0, 1}, {0, 2, 3, 4, 2, 1}, {0, 2, 4, 3, 2, 1}}));
+}
+
+TEST(PathGraph, ReturnsThePathsShortestFirstSoACapKeepsTheShortest)
+{
+    //  The diamond with its long direct edge 0-1 [5] first among the start's
+    //  edges: a depth-first search would return 0-1 first.
+    PathGraph g;
+    g.graph = PathGraph::Graph(4);
+    g.start = 0;
+    g.goal = 1;
+    for (const auto &[a, b, length] : std::vector<std::tuple<std::size_t, std::size_t, double>>{
+             {0, 1, 5}, {0, 3, 2}, {3, 1, 2}, {0, 2, 1}, {2, 1, 1}, {2, 3, 1}})
+        boost::add_edge(a, b, PathGraphEdge{nullptr, length}, g.graph);
+    const auto all = findGraphPaths(g, 100.0, 1000, Revisits::none, never);
+    ASSERT_EQ(all.size(), 5u);
+    for (std::size_t i = 1; i < all.size(); ++i)
+        EXPECT_LE(all[i - 1].length, all[i].length);
+    const auto one = findGraphPaths(g, 100.0, 1, Revisits::none, never);
+    ASSERT_EQ(one.size(), 1u);
+    EXPECT_EQ(one[0].vertices, (std::vector<std::size_t>{0, 2, 1}));
+    EXPECT_DOUBLE_EQ(one[0].length, 2.0);
 }
