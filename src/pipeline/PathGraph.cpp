@@ -27,77 +27,114 @@ namespace ctopprm
             void run(std::size_t start, int revisits, std::size_t limit, std::vector<GraphPath> &found)
             {
                 open_.clear();
-                push(Partial{{start}, {}, 0.0, paths_.startState, 0});
+                nodes_.clear();
+                beam_ = beamPerPath * std::max<std::size_t>(limit, 1);
+                push(Node{start, none, nullptr, 0.0, paths_.startState, 0});
                 while (!open_.empty() && found.size() < limit && !stop_.fired())
                 {
                     std::pop_heap(open_.begin(), open_.end(), later);
-                    Partial partial = std::move(open_.back().second);
+                    const std::size_t at = open_.back().second;
                     open_.pop_back();
-                    if (partial.vertices.back() == goal_)
+                    if (nodes_[at].vertex != goal_)
                     {
-                        if (partial.revisits == revisits)
-                            found.push_back(GraphPath{std::move(partial.vertices), partial.length});
-                        continue;
+                        expand(at, revisits);
+                        trim();
                     }
-                    expand(partial, revisits);
+                    else if (nodes_[at].revisits == revisits)
+                        found.push_back(path(at));
                 }
             }
 
         private:
-            struct Partial
+            static constexpr std::size_t none = static_cast<std::size_t>(-1);
+
+            /// A partial path: its last vertex and the partial path it extends.
+            struct Node
             {
-                std::vector<std::size_t> vertices;
-                std::vector<const PathGraphEdge *> edges;
+                std::size_t vertex;
+                std::size_t parent;        ///< none at the start
+                const PathGraphEdge *edge; ///< from the parent's vertex
                 double length;
                 const ompl::base::State *from; ///< the last portal (with portals)
                 int revisits;                  ///< vertices on it twice
             };
-            /// (length, order pushed): ties go to the earlier, so the search repeats.
-            using Entry = std::pair<std::pair<double, std::size_t>, Partial>;
+            /// (length, node index): ties go to the node made first, so the search repeats.
+            using Entry = std::pair<double, std::size_t>;
 
-            static bool later(const Entry &a, const Entry &b) { return a.first > b.first; }
+            static bool later(const Entry &a, const Entry &b) { return a > b; }
 
-            void push(Partial partial)
+            /// Partial paths kept per path wanted. In a large cluster graph with
+            /// a loose bound the partial paths shorter than the paths wanted
+            /// are exponentially many; beyond twice this many the longest are
+            /// dropped, a beam search from there on. The building with 60
+            /// clusters and kappa_p 3: 160 ms of search with 16 a path, 50 ms
+            /// with 4, 24 ms with 2 (the depth-first search: 8 ms); the shipped
+            /// scenes give the same paths with 4 as with 16, fewer with 2.
+            static constexpr std::size_t beamPerPath = 4;
+
+            void trim()
             {
-                open_.emplace_back(std::make_pair(partial.length, pushed_++), std::move(partial));
+                if (open_.size() <= 2 * beam_)
+                    return;
+                std::nth_element(open_.begin(), open_.begin() + static_cast<std::ptrdiff_t>(beam_), open_.end());
+                open_.erase(open_.begin() + static_cast<std::ptrdiff_t>(beam_), open_.end());
+                std::make_heap(open_.begin(), open_.end(), later);
+            }
+
+            void push(const Node &node)
+            {
+                nodes_.push_back(node);
+                open_.emplace_back(node.length, nodes_.size() - 1);
                 std::push_heap(open_.begin(), open_.end(), later);
             }
 
-            /// The length of \p partial continued along \p e to \p next.
-            double extended(const Partial &partial, const PathGraph::Graph::edge_descriptor &e, std::size_t next) const
+            GraphPath path(std::size_t at) const
+            {
+                GraphPath result{{}, nodes_[at].length};
+                for (std::size_t n = at; n != none; n = nodes_[n].parent)
+                    result.vertices.push_back(nodes_[n].vertex);
+                std::reverse(result.vertices.begin(), result.vertices.end());
+                return result;
+            }
+
+            /// The length of \p node continued along \p e to \p next.
+            double extended(const Node &node, const PathGraph::Graph::edge_descriptor &e, std::size_t next) const
             {
                 const auto &edge = graph_[e];
-                if (!edge.portal || paths_.si == nullptr || partial.from == nullptr)
-                    return partial.length + edge.length;
+                if (!edge.portal || paths_.si == nullptr || node.from == nullptr)
+                    return node.length + edge.length;
                 const auto *portal = edge.portal->get();
-                double length = partial.length + paths_.si->distance(partial.from, portal);
+                double length = node.length + paths_.si->distance(node.from, portal);
                 if (next == goal_)
                     length += paths_.si->distance(portal, paths_.goalState);
                 return length;
             }
 
-            void expand(const Partial &partial, int revisitsAllowed)
+            void expand(std::size_t at, int revisitsAllowed)
             {
-                const std::size_t at = partial.vertices.back();
-                for (const auto e : boost::make_iterator_range(boost::out_edges(at, graph_)))
+                const Node node = nodes_[at];
+                for (const auto e : boost::make_iterator_range(boost::out_edges(node.vertex, graph_)))
                 {
                     const std::size_t next = boost::target(e, graph_);
                     const PathGraphEdge *edge = &graph_[e];
-                    // The start is never revisited; the goal ends a branch.
-                    const auto visits = std::count(partial.vertices.begin(), partial.vertices.end(), next);
+                    // The start is never revisited (the root's vertex counts
+                    // twice); the goal ends a path.
+                    int visits = 0;
+                    bool edgeUsed = false;
+                    for (std::size_t n = at; n != none; n = nodes_[n].parent)
+                    {
+                        if (nodes_[n].vertex == next)
+                            visits += nodes_[n].parent == none ? 2 : 1;
+                        edgeUsed = edgeUsed || nodes_[n].edge == edge;
+                    }
                     const bool revisit = visits > 0;
-                    if (next == partial.vertices.front() || visits >= 2 ||
-                        (revisit && partial.revisits >= revisitsAllowed) ||
-                        std::find(partial.edges.begin(), partial.edges.end(), edge) != partial.edges.end())
+                    if (visits >= 2 || edgeUsed || (revisit && node.revisits >= revisitsAllowed))
                         continue;
-                    const double length = extended(partial, e, next);
+                    const double length = extended(node, e, next);
                     if (length > maxLength_)
                         continue;
-                    Partial longer{partial.vertices, partial.edges, length,
-                                   edge->portal ? edge->portal->get() : nullptr, partial.revisits + (revisit ? 1 : 0)};
-                    longer.vertices.push_back(next);
-                    longer.edges.push_back(edge);
-                    push(std::move(longer));
+                    push(Node{next, at, edge, length, edge->portal ? edge->portal->get() : nullptr,
+                              node.revisits + (revisit ? 1 : 0)});
                 }
             }
 
@@ -106,8 +143,9 @@ namespace ctopprm
             std::size_t goal_;
             double maxLength_;
             PeriodicCheck stop_;
-            std::vector<Entry> open_;
-            std::size_t pushed_{0};
+            std::vector<Node> nodes_; ///< every partial path made, each once
+            std::vector<Entry> open_; ///< a heap of the partial paths not yet extended
+            std::size_t beam_{0};
         };
     } // namespace
 
