@@ -23,9 +23,11 @@ namespace ctopprm
      * is R^n, uniform otherwise); clustering by a multi-source Dijkstra from
      * the start and the goal; new centroids where the shortest and the longest
      * connection between two clusters are not uniform-visibility-deformable
-     * (UVD) into each other; a sparse graph of the clusters; a depth-limited
-     * depth-first search for candidate paths; shortening, pruning by length
-     * and UVD filtering.
+     * (UVD) into each other; a sparse graph of the clusters; a length-bounded
+     * search for candidate paths (best first where the paper's is depth first,
+     * and also through one cluster twice: `cluster_revisits`); shortening,
+     * pruning by length and UVD filtering. docs/algorithm.md lists each
+     * departure from the paper with the measurement behind it.
      *
      * Only OMPL's abstractions are used: the space's distance and
      * interpolation, the validity checker, and si->checkMotion for every
