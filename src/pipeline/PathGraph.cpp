@@ -113,22 +113,25 @@ namespace ctopprm
             void expand(std::size_t at, int revisitsAllowed)
             {
                 const Node node = nodes_[at];
+                // The partial path's vertices and edges, gathered once for
+                // all its out-edges. The start is listed twice, so it is
+                // never revisited; the goal ends a path.
+                onPath_.clear();
+                usedEdges_.clear();
+                for (std::size_t n = at; n != none; n = nodes_[n].parent)
+                {
+                    onPath_.push_back(nodes_[n].vertex);
+                    usedEdges_.push_back(nodes_[n].edge);
+                }
+                onPath_.push_back(onPath_.back());
                 for (const auto e : boost::make_iterator_range(boost::out_edges(node.vertex, graph_)))
                 {
                     const std::size_t next = boost::target(e, graph_);
                     const PathGraphEdge *edge = &graph_[e];
-                    // The start is never revisited (the root's vertex counts
-                    // twice); the goal ends a path.
-                    int visits = 0;
-                    bool edgeUsed = false;
-                    for (std::size_t n = at; n != none; n = nodes_[n].parent)
-                    {
-                        if (nodes_[n].vertex == next)
-                            visits += nodes_[n].parent == none ? 2 : 1;
-                        edgeUsed = edgeUsed || nodes_[n].edge == edge;
-                    }
+                    const auto visits = std::count(onPath_.begin(), onPath_.end(), next);
                     const bool revisit = visits > 0;
-                    if (visits >= 2 || edgeUsed || (revisit && node.revisits >= revisitsAllowed))
+                    if (visits >= 2 || (revisit && node.revisits >= revisitsAllowed) ||
+                        std::find(usedEdges_.begin(), usedEdges_.end(), edge) != usedEdges_.end())
                         continue;
                     const double length = extended(node, e, next);
                     if (length > maxLength_)
@@ -143,8 +146,10 @@ namespace ctopprm
             std::size_t goal_;
             double maxLength_;
             PeriodicCheck stop_;
-            std::vector<Node> nodes_; ///< every partial path made, each once
-            std::vector<Entry> open_; ///< a heap of the partial paths not yet extended
+            std::vector<Node> nodes_;                      ///< every partial path made, each once
+            std::vector<Entry> open_;                      ///< a heap of the partial paths not yet extended
+            std::vector<std::size_t> onPath_;              ///< expand()'s buffers
+            std::vector<const PathGraphEdge *> usedEdges_; ///< (the root's edge is null)
             std::size_t beam_{0};
         };
     } // namespace
