@@ -1,9 +1,11 @@
 #include "pipeline/PathFiltering.h"
 
 #include "pipeline/Deformation.h"
+#include "pipeline/PathSampling.h"
 #include "pipeline/PathShortening.h"
 
 #include <algorithm>
+#include <limits>
 #include <optional>
 
 namespace ctopprm
@@ -29,10 +31,49 @@ namespace ctopprm
             bool known;   ///< of a class kept before this round
         };
 
+        /// A path's states at this many evenly spaced arc-length fractions:
+        /// enough to tell which kept paths run beside a candidate.
+        constexpr std::size_t profileSamples = 16;
+
+        ompl::geometric::PathGeometric profileOf(const ompl::geometric::PathGeometric &path)
+        {
+            const auto &si = path.getSpaceInformation();
+            ompl::geometric::PathGeometric profile(si);
+            if (path.getStateCount() == 0)
+                return profile;
+            const ArcLengthSamples samples(path, profileSamples);
+            ompl::base::State *state = si->allocState();
+            for (std::size_t k = 0; k < samples.size(); ++k)
+            {
+                samples.state(k, state);
+                profile.append(state);
+            }
+            si->freeState(state);
+            return profile;
+        }
+
+        /// The sum of the distances between two profiles' states at equal fractions.
+        double profileDistance(const ompl::geometric::PathGeometric &a, const ompl::geometric::PathGeometric &b)
+        {
+            if (a.getStateCount() != b.getStateCount())
+                return std::numeric_limits<double>::infinity();
+            const auto &si = a.getSpaceInformation();
+            double sum = 0.0;
+            for (unsigned int k = 0; k < a.getStateCount(); ++k)
+                sum += si->distance(a.getState(k), b.getState(k));
+            return sum;
+        }
+
         /// The candidates shortest first, each kept unless it is deformable
         /// into one kept before it; a kept candidate becomes known when a
         /// known one is deformable into it. Once ptc fires it stops, with the
         /// candidates kept so far.
+        ///
+        /// A candidate is tried against the kept paths nearest to it first
+        /// (by their profiles): most candidates are of a class kept already,
+        /// and a check that fails costs chords, so on the poles this made 4
+        /// of 5 UVD checks unnecessary (docs/benchmarks.md, "Nearest kept
+        /// path first"). The paths kept do not depend on the order.
         std::vector<Candidate> distinctShortestFirst(std::vector<Candidate> candidates, double uvdResolution,
                                                      const ompl::base::PlannerTerminationCondition &ptc,
                                                      PlannerStatistics &statistics)
@@ -40,26 +81,38 @@ namespace ctopprm
             std::stable_sort(candidates.begin(), candidates.end(),
                              [](const auto &x, const auto &y) { return x.path.length() < y.path.length(); });
             std::vector<Candidate> kept;
+            std::vector<ompl::geometric::PathGeometric> keptProfiles;
+            std::vector<std::pair<double, std::size_t>> nearest;
             for (auto &candidate : candidates)
             {
+                auto profile = profileOf(candidate.path);
+                nearest.clear();
+                for (std::size_t k = 0; k < kept.size(); ++k)
+                    if (!(candidate.earlier && kept[k].earlier))
+                        nearest.emplace_back(profileDistance(profile, keptProfiles[k]), k);
+                std::sort(nearest.begin(), nearest.end());
                 std::optional<std::size_t> sameClass;
-                for (std::size_t k = 0; k < kept.size() && !sameClass; ++k)
+                for (const auto &[distance, k] : nearest)
                 {
-                    if (candidate.earlier && kept[k].earlier)
-                        continue;
                     const auto deformable = uvdDeformable(candidate.path, kept[k].path, uvdResolution, ptc);
                     statistics.add(Statistic::uvdChecks, 1);
                     if (!deformable)
                         break;
                     if (*deformable)
+                    {
                         sameClass = k;
+                        break;
+                    }
                 }
                 if (ptc)
                     break;
                 if (sameClass)
                     kept[*sameClass].known = kept[*sameClass].known || candidate.known;
                 else
+                {
                     kept.push_back(std::move(candidate));
+                    keptProfiles.push_back(std::move(profile));
+                }
             }
             return kept;
         }

@@ -3,6 +3,7 @@
 #include "pipeline/CheckCounts.h"
 
 #include "pipeline/PathSampling.h"
+#include "pipeline/PeriodicCheck.h"
 
 namespace ctopprm
 {
@@ -26,11 +27,13 @@ namespace ctopprm
             std::size_t anchor = 0;
             dense.state(0, anchorState);
             result.append(anchorState);
+            // A motion check can be as cheap as the question to ptc.
+            PeriodicCheck stop(ptc, 16);
             bool complete = true;
             while (complete && anchor + 1 < m)
             {
                 std::size_t reach = anchor;
-                while (reach + 1 < m && !ptc)
+                while (reach + 1 < m && !stop.fired())
                 {
                     dense.state(reach + 1, next);
                     if (!countedCheckMotion(*si, anchorState, next))
@@ -42,7 +45,7 @@ namespace ctopprm
                 // reachable happens only where a discrete motion validator
                 // passed a motion that it rejects piecewise; the pass then
                 // keeps the path it was given too.
-                complete = !ptc && reach > anchor;
+                complete = !stop.fired() && reach > anchor;
                 if (complete)
                 {
                     dense.state(reach, anchorState);
