@@ -36,7 +36,9 @@ namespace ctopprm
     bool CTopPRM::buildRoadmap(const SolveContext &context)
     {
         run_ = std::make_unique<Run>(si_, context.start, context.goal);
-        return run_->build(context.sampler, roadmapSettings(settings_), context.ptc, context.statistics);
+        auto roadmap = roadmapSettings(settings_);
+        roadmap.bridges = {settings_.bridgeShare, settings_.bridgeAttempts, settings_.bridgeScale};
+        return run_->build(context.sampler, roadmap, context.ptc, context.statistics);
     }
 
     unsigned int CTopPRM::passLimit() const

@@ -23,7 +23,7 @@ TEST(PlannerSettings, SetsAndGetsByParameterName)
     EXPECT_DOUBLE_EQ(s.kappaS, 1.75);
     EXPECT_EQ(s.samples, 1000u);
     EXPECT_EQ(getSetting(s, "samples"), "1000");
-    EXPECT_EQ(settingNames<CTopPRMSettings>().size(), 14u);
+    EXPECT_EQ(settingNames<CTopPRMSettings>().size(), 17u);
 }
 
 TEST(PlannerSettings, RejectsBadValuesWithTheirName)

@@ -18,6 +18,22 @@ namespace ctopprm
         /// Nearest neighbours each sample tries to connect to, itself not
         /// counted (the authors' k = 14 counts the sample itself).
         unsigned int neighbours{13};
+        /// At most this share of each batch of samples comes from the bridge
+        /// test (Hsu et al., ICRA 2003): the midpoint of two invalid states
+        /// near each other, kept when valid, lies in a narrow passage. A
+        /// departure from the paper's uniform informed samples: a window the
+        /// uniform samples leave without an edge through it is a class no
+        /// later stage can find (docs/benchmarks.md, "Bridge samples").
+        /// 0: uniform only, as the paper.
+        double bridgeShare{0.1};
+        /// Bridge tests tried per sample of a batch; those the tests do not
+        /// fill are uniform samples. Each test costs one to three validity
+        /// checks.
+        unsigned int bridgeAttempts{20};
+        /// The deviation of a bridge's second end from its first, in mean
+        /// sample spacings ((measure of the sampled region / samples)^(1/d),
+        /// d the space's dimension).
+        double bridgeScale{2.0};
         /// M: the clustering stops at this many clusters.
         unsigned int maxClusters{9};
         /// Below this many clusters a centroid is added even when every pair of
@@ -60,6 +76,9 @@ namespace ctopprm
             using S = CTopPRMSettings;
             forEachSharedField<S>(visit);
             visit(SettingField<S, unsigned int>{"neighbours", &S::neighbours, 1, 1000, "1:1:50"});
+            visit(SettingField<S, double>{"bridge_share", &S::bridgeShare, 0, 1, "0.:0.05:1."});
+            visit(SettingField<S, unsigned int>{"bridge_attempts", &S::bridgeAttempts, 0, 1e6, "0:1:1000"});
+            visit(SettingField<S, double>{"bridge_scale", &S::bridgeScale, 1e-6, 1e3, "0.25:0.25:10."});
             visit(SettingField<S, unsigned int>{"max_clusters", &S::maxClusters, 2, 1e5, "2:1:100"});
             visit(SettingField<S, unsigned int>{"min_clusters", &S::minClusters, 2, 1e5, "2:1:100"});
             visit(SettingField<S, double>{"kappa_p", &S::kappaP, 1, 100, "1.:0.1:5."});

@@ -13,6 +13,7 @@
 #include <boost/property_map/function_property_map.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace ctopprm
@@ -141,7 +142,21 @@ namespace ctopprm
         neighbours_->index.reserve(count);
         auto &tried = neighbours_->tried;
         reserveMore(tried, count);
-        while (roadmap_.vertexCount() - first < count && sampleValid(sampler_, *si, candidate, budget, ptc))
+        // Uniform samples first, then the bridges, then uniform ones for the
+        // bridges the tests did not find.
+        const auto &bridges = settings_.bridges;
+        const auto bridgeCount = static_cast<unsigned int>(bridges.share * count);
+        auto bridgeBudget = static_cast<unsigned long long>(count) * bridges.attempts;
+        const double deviation =
+            bridges.scale * std::pow(sampler_.regionMeasure() / std::max(1u, settings_.samples),
+                                     1.0 / std::max(1u, si->getStateDimension()));
+        auto wanted = [&](unsigned int n) { return roadmap_.vertexCount() - first < n; };
+        while (wanted(count - bridgeCount) && sampleValid(sampler_, *si, candidate, budget, ptc))
+            neighbours_->index.add(roadmap_.addVertex(candidate));
+        while (bridgeCount > 0 && wanted(count) &&
+               sampleBridge(sampler_, *si, candidate, deviation, bridgeBudget, ptc))
+            neighbours_->index.add(roadmap_.addVertex(candidate));
+        while (wanted(count) && sampleValid(sampler_, *si, candidate, budget, ptc))
             neighbours_->index.add(roadmap_.addVertex(candidate));
         si->freeState(candidate);
 

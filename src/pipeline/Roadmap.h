@@ -91,6 +91,14 @@ namespace ctopprm
         unsigned int samples{};          ///< vertices wanted, start and goal included
         unsigned int neighbours{};       ///< k
         unsigned int samplingAttempts{}; ///< draws per wanted vertex
+        /// Bridge-test samples (CTopPRMSettings::bridgeShare and the next
+        /// two); none unless the planner asks for them.
+        struct Bridges
+        {
+            double share{0.0};
+            unsigned int attempts{0};
+            double scale{1.0};
+        } bridges;
     };
 
     /// The roadmap stage's settings from the fields of the same names of a
@@ -113,7 +121,8 @@ namespace ctopprm
         RoadmapBuilder(Roadmap &roadmap, SeededSampler &sampler, const RoadmapSettings &settings);
         ~RoadmapBuilder();
 
-        /// Adds up to \p count valid samples, then connects each vertex not yet
+        /// Adds up to \p count valid samples (up to settings.bridges.share of
+        /// them from bridge tests), then connects each vertex not yet
         /// connected (at first the start and goal too) to its k nearest
         /// vertices. Returns the number of vertices added.
         unsigned int grow(unsigned int count, const ompl::base::PlannerTerminationCondition &ptc);

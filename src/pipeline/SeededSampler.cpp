@@ -8,6 +8,7 @@
 
 #include <boost/math/constants/constants.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 namespace ctopprm
@@ -31,7 +32,8 @@ namespace ctopprm
     } // namespace
 
     SeededSampler::SeededSampler(const ompl::base::SpaceInformationPtr &si, unsigned int seed)
-        : si_(si), rng_(seed), repeatable_(supported(si->getStateSpace().get()))
+        : si_(si), rng_(seed), repeatable_(supported(si->getStateSpace().get())),
+          regionMeasure_(si->getStateSpace()->getMeasure())
     {
         if (!repeatable_)
             fallback_ = si->allocStateSampler();
@@ -63,7 +65,9 @@ namespace ctopprm
         const double halfN = static_cast<double>(n) / 2.0;
         const double unitBall = std::pow(boost::math::constants::pi<double>(), halfN) / std::tgamma(halfN + 1.0);
         const double volume = unitBall * e.transverseRadius * std::pow(e.conjugateRadius, static_cast<double>(n - 1));
-        sampleBounds_ = space->as<ompl::base::RealVectorStateSpace>()->getBounds().getVolume() < volume;
+        const double boundsVolume = space->as<ompl::base::RealVectorStateSpace>()->getBounds().getVolume();
+        sampleBounds_ = boundsVolume < volume;
+        regionMeasure_ = std::min(boundsVolume, volume);
         ellipsoid_ = std::move(e);
         ball_.resize(n);
         return true;
@@ -87,6 +91,28 @@ namespace ctopprm
         else
             sampleUniform(si_->getStateSpace().get(), out);
         return true;
+    }
+
+    bool SeededSampler::sampleNear(const ompl::base::State *near, double deviation, ompl::base::State *out)
+    {
+        const auto &space = si_->getStateSpace();
+        if (space->getType() == ompl::base::STATE_SPACE_REAL_VECTOR)
+        {
+            const double *from = near->as<ompl::base::RealVectorStateSpace::StateType>()->values;
+            double *to = out->as<ompl::base::RealVectorStateSpace::StateType>()->values;
+            for (unsigned int i = 0; i < space->getDimension(); ++i)
+                to[i] = from[i] + deviation * rng_.gaussian01();
+            return si_->satisfiesBounds(out);
+        }
+        if (fallback_)
+            fallback_->sampleUniform(out);
+        else
+            sampleUniform(space.get(), out);
+        const double length = si_->distance(near, out);
+        const double step = std::abs(deviation * rng_.gaussian01());
+        if (length > step)
+            space->interpolate(near, out, step / length, out);
+        return si_->satisfiesBounds(out);
     }
 
     void SeededSampler::sampleEllipsoid(double *out)
@@ -181,5 +207,24 @@ namespace ctopprm
                 return true;
         }
         return false;
+    }
+
+    bool sampleBridge(SeededSampler &sampler, const ompl::base::SpaceInformation &si, ompl::base::State *out,
+                      double deviation, unsigned long long &budget, const ompl::base::PlannerTerminationCondition &ptc)
+    {
+        ompl::base::State *end = si.allocState();
+        bool found = false;
+        while (!found && budget > 0 && !ptc)
+        {
+            --budget;
+            if (!sampler.sample(end) || countedIsValid(si, end))
+                continue;
+            if (!sampler.sampleNear(end, deviation, out) || countedIsValid(si, out))
+                continue;
+            si.getStateSpace()->interpolate(end, out, 0.5, out);
+            found = countedIsValid(si, out);
+        }
+        si.freeState(end);
+        return found;
     }
 } // namespace ctopprm

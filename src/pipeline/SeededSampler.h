@@ -37,6 +37,16 @@ namespace ctopprm
         /// unlike OMPL's, a draw allocates nothing.
         bool sample(ompl::base::State *out);
 
+        /// Draws into \p out a state near \p near: in R^n each coordinate
+        /// moved by a normal step of deviation \p deviation; in any other
+        /// space the motion towards a uniform draw, cut to the length of
+        /// such a step. False when it fell outside the bounds.
+        bool sampleNear(const ompl::base::State *near, double deviation, ompl::base::State *out);
+
+        /// The measure of the region draws come from: the smaller of the
+        /// ellipsoid and the bounds when informed, the space's otherwise.
+        double regionMeasure() const { return regionMeasure_; }
+
     private:
         void sampleUniform(const ompl::base::StateSpace *space, ompl::base::State *out);
         void sampleEllipsoid(double *out);
@@ -62,10 +72,18 @@ namespace ctopprm
         std::optional<Ellipsoid> ellipsoid_;
         bool sampleBounds_{false}; ///< the bounds are the smaller: draw in them, reject outside the ellipsoid
         std::vector<double> ball_; ///< a draw in the unit ball, kept to allocate nothing per draw
+        double regionMeasure_;
     };
 
     /// Draws until \p out is a valid state, each draw taken from \p budget;
     /// none once \p ptc has fired. False when the budget ran out first.
     bool sampleValid(SeededSampler &sampler, const ompl::base::SpaceInformation &si, ompl::base::State *out,
                      unsigned long long &budget, const ompl::base::PlannerTerminationCondition &ptc);
+
+    /// Bridge tests until one passes, each taken from \p budget: a draw that
+    /// is invalid, a state near it (SeededSampler::sampleNear, \p deviation)
+    /// that is invalid too, and their midpoint, written to \p out, valid.
+    /// None once \p ptc has fired. False when the budget ran out first.
+    bool sampleBridge(SeededSampler &sampler, const ompl::base::SpaceInformation &si, ompl::base::State *out,
+                      double deviation, unsigned long long &budget, const ompl::base::PlannerTerminationCondition &ptc);
 } // namespace ctopprm

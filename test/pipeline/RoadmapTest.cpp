@@ -122,3 +122,63 @@ TEST(Roadmap, ShortestPathStopsWhenTheTimeIsUp)
     EXPECT_FALSE(shortestPath(roadmap, roadmap.start(), roadmap.goal(),
                               ompl::base::PlannerTerminationCondition([] { return true; })));
 }
+
+namespace
+{
+    //  y
+    // 10 +----+--+----+
+    //    |    |  |    |     a wall 2 thick with a slot 0.4 wide
+    //    |    |  |    |
+    //  5 S           G
+    //    |    |  |    |
+    //  0 +----+--+----+ x
+    //    0    4  6    10
+    ompl::base::SpaceInformationPtr slottedWall()
+    {
+        return test::planarWorld(10, 10, {{4, 0, 6, 4.8}, {4, 5.2, 6, 10}});
+    }
+
+    RoadmapSettings bridgeSettings(double share, unsigned int attempts)
+    {
+        auto s = settings(8, 100);
+        s.samples = 52;
+        s.bridges = {share, attempts, 1.0};
+        return s;
+    }
+} // namespace
+
+TEST(Roadmap, BridgeSamplesLieInTheNarrowPassage)
+{
+    // The midpoint of two states in the wall has x in [4, 6]; valid, it is in the slot.
+    const auto si = slottedWall();
+    const auto ends = test::polyline(si, {{1, 5}, {9, 5}});
+    Roadmap roadmap(si, ends.getState(0), ends.getState(1));
+    SeededSampler sampler(si, 5);
+    RoadmapBuilder builder(roadmap, sampler, bridgeSettings(1.0, 5000));
+    ASSERT_EQ(builder.grow(50, never), 50u);
+    for (Vertex v = 2; v < roadmap.vertexCount(); ++v)
+    {
+        const auto [x, y] = test::xy(roadmap.state(v));
+        EXPECT_TRUE(x >= 4 && x <= 6 && y > 4.8 && y < 5.2) << x << ", " << y;
+    }
+    EXPECT_TRUE(shortestPath(roadmap, roadmap.start(), roadmap.goal(), never));
+}
+
+TEST(Roadmap, SamplesTheBridgeTestsDoNotFindAreUniform)
+{
+    const auto si = slottedWall();
+    const auto ends = test::polyline(si, {{1, 5}, {9, 5}});
+    Roadmap roadmap(si, ends.getState(0), ends.getState(1));
+    SeededSampler sampler(si, 5);
+    RoadmapBuilder builder(roadmap, sampler, bridgeSettings(0.5, 0));
+    ASSERT_EQ(builder.grow(50, never), 50u);
+    unsigned int inSlot = 0;
+    for (Vertex v = 2; v < roadmap.vertexCount(); ++v)
+    {
+        const auto [x, y] = test::xy(roadmap.state(v));
+        EXPECT_TRUE(si->isValid(roadmap.state(v)));
+        inSlot += x >= 4 && x <= 6;
+    }
+    // The slot is 0.8 of the 80.8 free area: 0.5 samples expected there.
+    EXPECT_LE(inSlot, 3u);
+}

@@ -145,3 +145,69 @@ TEST(SeededSampler, InformedSamplesAreUniformWhereTheBoundsCutTheEllipse)
     EXPECT_NEAR(accepted, static_cast<double>(inside) / cells, 0.01);
     EXPECT_NEAR(left, 0.5, 0.02);
 }
+
+TEST(SeededSampler, RegionMeasureIsTheSmallerOfTheEllipseAndTheBounds)
+{
+    const auto si = test::planarWorld(10, 10, {});
+    const auto ends = test::polyline(si, {{3, 5}, {7, 5}});
+    SeededSampler sampler(si, 1);
+    EXPECT_DOUBLE_EQ(sampler.regionMeasure(), 100.0);
+    // Length 5 between foci 4 apart: semi-axes 2.5 and 1.5.
+    ASSERT_TRUE(sampler.setInformed(ends.getState(0), ends.getState(1), 5.0));
+    EXPECT_NEAR(sampler.regionMeasure(), M_PI * 2.5 * 1.5, 1e-9);
+    ASSERT_TRUE(sampler.setInformed(ends.getState(0), ends.getState(1), 40.0));
+    EXPECT_DOUBLE_EQ(sampler.regionMeasure(), 100.0);
+}
+
+TEST(SeededSampler, NearSamplesInRnAreNormalWithTheDeviationAsked)
+{
+    const auto si = test::planarWorld(10, 10, {});
+    const auto centre = test::polyline(si, {{5, 5}});
+    SeededSampler sampler(si, 4);
+    ompl::base::State *s = si->allocState();
+    const int count = 20000;
+    double sum[2] = {0, 0};
+    double squares[2] = {0, 0};
+    for (int i = 0; i < count; ++i)
+    {
+        EXPECT_TRUE(sampler.sampleNear(centre.getState(0), 0.5, s));
+        const auto [x, y] = test::xy(s);
+        sum[0] += x - 5;
+        sum[1] += y - 5;
+        squares[0] += (x - 5) * (x - 5);
+        squares[1] += (y - 5) * (y - 5);
+    }
+    si->freeState(s);
+    for (int axis = 0; axis < 2; ++axis)
+    {
+        EXPECT_NEAR(sum[axis] / count, 0.0, 0.02);
+        EXPECT_NEAR(std::sqrt(squares[axis] / count), 0.5, 0.02);
+    }
+}
+
+TEST(SeededSampler, NearSamplesInSE2StepAsFarAsANormalDeviation)
+{
+    auto space = std::make_shared<ompl::base::SE2StateSpace>();
+    ompl::base::RealVectorBounds bounds(2);
+    bounds.setLow(0);
+    bounds.setHigh(10);
+    space->setBounds(bounds);
+    auto si = std::make_shared<ompl::base::SpaceInformation>(space);
+    si->setStateValidityChecker([](const ompl::base::State *) { return true; });
+    si->setup();
+    ompl::base::ScopedState<ompl::base::SE2StateSpace> centre(space);
+    centre->setXY(5, 5);
+    centre->setYaw(0);
+    SeededSampler sampler(si, 6);
+    ompl::base::State *s = si->allocState();
+    const int count = 20000;
+    double total = 0;
+    for (int i = 0; i < count; ++i)
+    {
+        EXPECT_TRUE(sampler.sampleNear(centre.get(), 0.05, s));
+        total += si->distance(centre.get(), s);
+    }
+    si->freeState(s);
+    // The mean of |N(0, 0.05)|: 0.05 sqrt(2 / pi).
+    EXPECT_NEAR(total / count, 0.05 * std::sqrt(2.0 / M_PI), 0.002);
+}
