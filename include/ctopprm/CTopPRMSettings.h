@@ -47,8 +47,8 @@ namespace ctopprm
         /// path in the building, measured in docs/benchmarks.md).
         unsigned int maxRawPaths{500};
         /// 0: the search returns the simple paths of the cluster graph, as the
-        /// paper. 1: then also the paths that pass one cluster twice, at most
-        /// as many again: a cluster that spans a window is left and re-entered
+        /// paper. 1: then also the paths that pass one cluster twice, up to
+        /// max_raw_paths in all: a cluster that spans a window is left and re-entered
         /// by a way round through another window. More classes on the
         /// windows maps with three windows in a wall, at the price of more
         /// raw paths to filter (docs/benchmarks.md, "Paths through a cluster twice").

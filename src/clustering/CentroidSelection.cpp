@@ -74,7 +74,7 @@ namespace ctopprm
         for (const auto &c : cycles)
             order.push_back(&c);
         std::stable_sort(order.begin(), order.end(),
-                         [](const ClusterCycle *x, const ClusterCycle *y) { return x->length > y->length; });
+                         [](const ClusterCycle *x, const ClusterCycle *y) { return x->width > y->width; });
         for (const ClusterCycle *c : order)
         {
             const Vertex far = clustering.distance[c->u] > clustering.distance[c->v] ? c->u : c->v;
@@ -101,12 +101,16 @@ namespace ctopprm
             return si.distance(roadmap.state(x.u), roadmap.state(y.u)) +
                    si.distance(roadmap.state(x.v), roadmap.state(y.v));
         };
+        const VertexDistance vertexDistance = [&](Vertex x, Vertex y) {
+            return si.distance(roadmap.state(x), roadmap.state(y));
+        };
         while (clustering.clusterCount() < settings.maxClusters && !ptc)
         {
             const auto connections = findConnections(graph, clustering, ptc, bridgeDistance);
             auto centroid = chooseCentroid(connections, clustering, connectionDeformable);
             if (!centroid && !ptc)
-                centroid = chooseCycleCentroid(longestCycles(graph, clustering, ptc), clustering, cycleDeformable);
+                centroid = chooseCycleCentroid(widestCycles(graph, clustering, vertexDistance, ptc), clustering,
+                                               cycleDeformable);
             if (!centroid && !ptc && clustering.clusterCount() < settings.minClusters)
                 centroid = chooseLongestConnectionCentroid(connections, clustering);
             if (!centroid || ptc)

@@ -29,7 +29,7 @@ namespace ctopprm
                                                           const Clustering &clustering);
 
     /// A split for a cluster that wraps round an obstacle: cycles are taken
-    /// longest first; the first whose two tree paths are not \p deformable
+    /// widest first; the first whose two tree paths are not \p deformable
     /// gives the new centroid, the end of its edge farther from the centroid.
     /// Returns nothing when no cycle is to be split.
     std::optional<Vertex> chooseCycleCentroid(const std::vector<ClusterCycle> &cycles, const Clustering &clustering,

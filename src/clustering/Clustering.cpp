@@ -3,6 +3,7 @@
 #include "pipeline/PeriodicCheck.h"
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <limits>
 #include <map>
@@ -163,10 +164,26 @@ namespace ctopprm
                     v = c.parent[v];
             return u;
         }
+
+        /// The vertex of the tree path from \p from up to its ancestor \p top
+        /// nearest halfway between them by tree distance.
+        Vertex halfway(const Clustering &c, Vertex from, Vertex top)
+        {
+            const double middle = (c.distance[from] + c.distance[top]) / 2.0;
+            while (from != top)
+            {
+                const Vertex up = c.parent[from];
+                if (std::abs(c.distance[up] - middle) > std::abs(c.distance[from] - middle))
+                    break;
+                from = up;
+            }
+            return from;
+        }
     } // namespace
 
-    std::vector<ClusterCycle> longestCycles(const RoadmapGraph &graph, const Clustering &c,
-                                            const ompl::base::PlannerTerminationCondition &ptc)
+    std::vector<ClusterCycle> widestCycles(const RoadmapGraph &graph, const Clustering &c,
+                                           const VertexDistance &distance,
+                                           const ompl::base::PlannerTerminationCondition &ptc)
     {
         std::vector<std::optional<ClusterCycle>> best(c.clusterCount());
         PeriodicCheck stop(ptc, 64);
@@ -179,11 +196,15 @@ namespace ctopprm
             const int k = c.cluster[u];
             if (k == Clustering::unreached || k != c.cluster[v] || c.parent[u] == v || c.parent[v] == u)
                 continue;
-            const double length =
-                c.distance[u] + graph[e].length + c.distance[v] - 2.0 * c.distance[commonAncestor(c, u, v)];
+            const Vertex top = commonAncestor(c, u, v);
+            const double length = c.distance[u] + graph[e].length + c.distance[v] - 2.0 * c.distance[top];
             auto &slot = best[static_cast<std::size_t>(k)];
-            if (!slot || length > slot->length)
-                slot = ClusterCycle{k, u, v, length};
+            // The two halfway vertices are at most half the cycle apart.
+            if (slot && length / 2.0 <= slot->width)
+                continue;
+            const double width = distance(halfway(c, u, top), halfway(c, v, top));
+            if (!slot || width > slot->width)
+                slot = ClusterCycle{k, u, v, length, width};
         }
         std::vector<ClusterCycle> cycles;
         for (const auto &slot : best)

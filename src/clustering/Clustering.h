@@ -81,12 +81,23 @@ namespace ctopprm
         Vertex u;
         Vertex v;
         double length; ///< of the cycle: distance(u) + |uv| + distance(v) - 2 distance(their last common tree vertex)
+        /// How far apart its two tree branches run: the distance between the
+        /// vertices halfway along each, from their last common vertex.
+        double width;
     };
 
-    /// For each cluster that has one, its longest cycle, in cluster order;
-    /// nothing when \p ptc fires first (O(edges x tree depth)).
-    std::vector<ClusterCycle> longestCycles(const RoadmapGraph &graph, const Clustering &clustering,
-                                            const ompl::base::PlannerTerminationCondition &ptc);
+    /// The distance in the space between two roadmap vertices.
+    using VertexDistance = std::function<double(Vertex, Vertex)>;
+
+    /// For each cluster that has one, its widest cycle (by \p distance), in
+    /// cluster order; nothing when \p ptc fires first (O(edges x tree
+    /// depth)). Width, not length: a cluster's longest cycles are mostly
+    /// thin ones between two tree branches that fan out side by side, while
+    /// one round an obstacle has branches as far apart as the obstacle is
+    /// wide (docs/benchmarks.md, "The widest cycle").
+    std::vector<ClusterCycle> widestCycles(const RoadmapGraph &graph, const Clustering &clustering,
+                                           const VertexDistance &distance,
+                                           const ompl::base::PlannerTerminationCondition &ptc);
 
     /// The two tree paths of \p cycle: centroid ... u, v and centroid ... v.
     std::pair<std::vector<Vertex>, std::vector<Vertex>> cyclePaths(const Clustering &clustering,

@@ -166,7 +166,7 @@ namespace ctopprm
         std::vector<GraphPath> found;
         search.run(graph.start, 0, maxPaths, found);
         if (revisits == Revisits::one)
-            search.run(graph.start, 1, std::min(maxPaths, 2 * found.size()), found);
+            search.run(graph.start, 1, maxPaths, found);
         return found;
     }
 

@@ -55,7 +55,7 @@ namespace ctopprm
         /// The simple paths, as the paper's search.
         none,
         /// The simple paths, then those that pass one vertex twice through four
-        /// different edges, as many again at most. A cluster that spans a
+        /// different edges, until maxPaths in all. A cluster that spans a
         /// narrow passage (a window) touches both its sides, and a way round
         /// through another passage then leaves and re-enters it: no simple
         /// path of the cluster graph has that class (docs/algorithm.md).

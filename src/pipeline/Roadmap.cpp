@@ -147,14 +147,12 @@ namespace ctopprm
         const auto &bridges = settings_.bridges;
         const auto bridgeCount = static_cast<unsigned int>(bridges.share * count);
         auto bridgeBudget = static_cast<unsigned long long>(count) * bridges.attempts;
-        const double deviation =
-            bridges.scale * std::pow(sampler_.regionMeasure() / std::max(1u, settings_.samples),
-                                     1.0 / std::max(1u, si->getStateDimension()));
+        const double deviation = bridges.scale * std::pow(sampler_.regionMeasure() / std::max(1u, settings_.samples),
+                                                          1.0 / std::max(1u, si->getStateDimension()));
         auto wanted = [&](unsigned int n) { return roadmap_.vertexCount() - first < n; };
         while (wanted(count - bridgeCount) && sampleValid(sampler_, *si, candidate, budget, ptc))
             neighbours_->index.add(roadmap_.addVertex(candidate));
-        while (bridgeCount > 0 && wanted(count) &&
-               sampleBridge(sampler_, *si, candidate, deviation, bridgeBudget, ptc))
+        while (bridgeCount > 0 && wanted(count) && sampleBridge(sampler_, *si, candidate, deviation, bridgeBudget, ptc))
             neighbours_->index.add(roadmap_.addVertex(candidate));
         while (wanted(count) && sampleValid(sampler_, *si, candidate, budget, ptc))
             neighbours_->index.add(roadmap_.addVertex(candidate));

@@ -32,8 +32,10 @@ namespace ctopprm
     } // namespace
 
     SeededSampler::SeededSampler(const ompl::base::SpaceInformationPtr &si, unsigned int seed)
-        : si_(si), rng_(seed), repeatable_(supported(si->getStateSpace().get())),
-          regionMeasure_(si->getStateSpace()->getMeasure())
+        : si_(si)
+        , rng_(seed)
+        , repeatable_(supported(si->getStateSpace().get()))
+        , regionMeasure_(si->getStateSpace()->getMeasure())
     {
         if (!repeatable_)
             fallback_ = si->allocStateSampler();

@@ -75,14 +75,14 @@ TEST(CentroidSelection, NeverChoosesAnExistingCentroid)
     EXPECT_FALSE(chooseLongestConnectionCentroid(direct, c));
 }
 
-TEST(CentroidSelection, SplitsTheLongestCycleThatWrapsRoundAnObstacle)
+TEST(CentroidSelection, SplitsTheWidestCycleThatWrapsRoundAnObstacle)
 {
     const auto c = threeClusters();
     // Cycle of cluster 1 through 4 (distance 2) and 1 (its centroid); cycle of cluster 0 through 3.
-    const std::vector<ClusterCycle> cycles{{0, 0, 3, 5.0}, {1, 1, 4, 8.0}};
-    // Both wrap: the longer first, at its end farther from the centroid.
+    const std::vector<ClusterCycle> cycles{{0, 0, 3, 9.0, 1.0}, {1, 1, 4, 8.0, 2.0}};
+    // Both wrap: the wider first, at its end farther from the centroid.
     EXPECT_EQ(chooseCycleCentroid(cycles, c, [](const ClusterCycle &) { return false; }), Vertex{4});
-    // The longer one is deformable: the other is split.
+    // The wider one is deformable: the other is split.
     EXPECT_EQ(chooseCycleCentroid(cycles, c, [](const ClusterCycle &k) { return k.cluster == 1; }), Vertex{3});
     EXPECT_EQ(chooseCycleCentroid(cycles, c, [](const ClusterCycle &) { return true; }), std::nullopt);
 }

@@ -6,6 +6,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
+#include <set>
+
 #include <tuple>
 
 #include <random>
@@ -152,7 +156,7 @@ TEST(Clustering, LeavesUnreachableVerticesOutOfEveryCluster)
 //      0    [ ]    3        edge lengths in brackets where not 1
 //    1  \         / [2]
 //        5 --1-- 4
-TEST(Clustering, FindsTheLongestCycleOfEachCluster)
+TEST(Clustering, FindsTheCycleOfEachCluster)
 {
     RoadmapGraph g(7);
     auto edge = [&](Vertex u, Vertex v, double w) { boost::add_edge(u, v, RoadmapEdge{w}, g); };
@@ -164,17 +168,52 @@ TEST(Clustering, FindsTheLongestCycleOfEachCluster)
     edge(4, 3, 2);
     edge(1, 6, 1);
     const auto c = clusterRoadmap(g, {0}, ompl::base::plannerNonTerminatingCondition());
-    // Distances: 3 is 3 away both ways; the tree reaches it via 2 (found first).
-    const auto cycles = longestCycles(g, c, ompl::base::plannerNonTerminatingCondition());
+    // Halfway along both branches are 1 and 5, whichever way the tree reaches 3.
+    const auto distance = [](Vertex x, Vertex y) {
+        const std::set<Vertex> ends{x, y};
+        return ends == std::set<Vertex>{1, 5} ? 2.0 : 100.0;
+    };
+    const auto cycles = widestCycles(g, c, distance, ompl::base::plannerNonTerminatingCondition());
     ASSERT_EQ(cycles.size(), 1u);
     EXPECT_EQ(cycles[0].cluster, 0);
-    // The ring: 1 + 1 + 1 + 2 + 1 + 1 = 7, whichever way the tree runs.
+    // The ring: 1 + 1 + 1 + 2 + 1 + 1 = 7.
     EXPECT_DOUBLE_EQ(cycles[0].length, 7.0);
+    EXPECT_DOUBLE_EQ(cycles[0].width, 2.0);
     const auto [first, second] = cyclePaths(c, cycles[0]);
     EXPECT_EQ(first.front(), 0u);
     EXPECT_EQ(second.front(), 0u);
     EXPECT_EQ(first.back(), second.back());
     EXPECT_NE(first, second);
+}
+
+//  Centroid 0 at the origin with two cycles: a long thin one along the x
+//  axis (branches a1..a4 at y = 0.1 and b1..b4 at y = -0.1, closed by
+//  a4-b4) and a shorter wide one to the left (c1 (-1, 1), c2 (-2, 1) and
+//  d1 (-1, -1), d2 (-2, -1), closed by c2-d2). Edge lengths are the
+//  distances between the points.
+TEST(Clustering, TakesTheWidestCycleNotTheLongest)
+{
+    const std::vector<std::pair<double, double>> at{{0, 0},    {1, 0.1},  {2, 0.1},  {3, 0.1},  {4, 0.1},
+                                                    {1, -0.1}, {2, -0.1}, {3, -0.1}, {4, -0.1}, {-1, 1},
+                                                    {-2, 1},   {-1, -1},  {-2, -1}};
+    const auto distance = [&](Vertex x, Vertex y) {
+        return std::hypot(at[x].first - at[y].first, at[x].second - at[y].second);
+    };
+    RoadmapGraph g(at.size());
+    auto edge = [&](Vertex u, Vertex v) { boost::add_edge(u, v, RoadmapEdge{distance(u, v)}, g); };
+    for (const auto &chain :
+         std::vector<std::vector<Vertex>>{{0, 1, 2, 3, 4}, {0, 5, 6, 7, 8}, {0, 9, 10}, {0, 11, 12}})
+        for (std::size_t i = 0; i + 1 < chain.size(); ++i)
+            edge(chain[i], chain[i + 1]);
+    edge(4, 8);
+    edge(10, 12);
+    const auto c = clusterRoadmap(g, {0}, ompl::base::plannerNonTerminatingCondition());
+    const auto cycles = widestCycles(g, c, distance, ompl::base::plannerNonTerminatingCondition());
+    ASSERT_EQ(cycles.size(), 1u);
+    // The thin cycle is 8.2 long and 0.2 wide (a2 to b2); the wide one 6.8 long and 2 wide (c1 to d1).
+    EXPECT_EQ(std::set<Vertex>({cycles[0].u, cycles[0].v}), std::set<Vertex>({10, 12}));
+    EXPECT_NEAR(cycles[0].width, 2.0, 1e-12);
+    EXPECT_NEAR(cycles[0].length, 2 * (std::sqrt(2.0) + 1) + 2, 1e-12);
 }
 
 TEST(Clustering, ATreeHasNoCycle)
@@ -184,8 +223,9 @@ TEST(Clustering, ATreeHasNoCycle)
     boost::add_edge(1, 2, RoadmapEdge{1.0}, g);
     boost::add_edge(2, 3, RoadmapEdge{1.0}, g);
     // An edge between two clusters closes no cycle inside either.
-    EXPECT_TRUE(longestCycles(g, clusterRoadmap(g, {0, 3}, ompl::base::plannerNonTerminatingCondition()),
-                              ompl::base::plannerNonTerminatingCondition())
+    EXPECT_TRUE(widestCycles(
+                    g, clusterRoadmap(g, {0, 3}, ompl::base::plannerNonTerminatingCondition()),
+                    [](Vertex, Vertex) { return 1.0; }, ompl::base::plannerNonTerminatingCondition())
                     .empty());
 }
 

@@ -152,20 +152,25 @@ TEST(PathGraph, PassesOneVertexTwiceOnlyWhenAskedAndAfterTheSimplePaths)
         boost::add_edge(a, b, PathGraphEdge{nullptr, 1.0}, g.graph);
     EXPECT_EQ(routes(findGraphPaths(g, 100.0, 1000, Revisits::none, never)),
               (std::multiset<std::vector<std::size_t>>{{0, 2, 1}}));
-    // As many again at most: one simple path, so one that revisits.
+    // Both loops, after the simple path.
     const auto once = findGraphPaths(g, 100.0, 1000, Revisits::one, never);
-    ASSERT_EQ(once.size(), 2u);
+    ASSERT_EQ(once.size(), 3u);
     EXPECT_EQ(once[0].vertices, (std::vector<std::size_t>{0, 2, 1}));
-    EXPECT_EQ(once[1].vertices.size(), 6u);
-    EXPECT_EQ(once[1].vertices[1], 2u);
-    EXPECT_EQ(once[1].vertices[4], 2u);
-    EXPECT_DOUBLE_EQ(once[1].length, 5.0);
+    EXPECT_EQ(routes(once),
+              (std::multiset<std::vector<std::size_t>>{{0, 2, 1}, {0, 2, 3, 4, 2, 1}, {0, 2, 4, 3, 2, 1}}));
+    for (std::size_t i = 1; i < once.size(); ++i)
+    {
+        EXPECT_EQ(once[i].vertices[1], 2u);
+        EXPECT_EQ(once[i].vertices[4], 2u);
+        EXPECT_DOUBLE_EQ(once[i].length, 5.0);
+    }
+    // The cap counts both phases: the simple path and one loop.
+    const auto capped = findGraphPaths(g, 100.0, 2, Revisits::one, never);
+    ASSERT_EQ(capped.size(), 2u);
+    EXPECT_EQ(capped[0].vertices, (std::vector<std::size_t>{0, 2, 1}));
+    EXPECT_EQ(capped[1].vertices.size(), 6u);
     // Within the bound only.
     EXPECT_EQ(findGraphPaths(g, 4.9, 1000, Revisits::one, never).size(), 1u);
-    // A second simple path (0-1) doubles the allowance: both loops fit.
-    boost::add_edge(0, 1, PathGraphEdge{nullptr, 10.0}, g.graph);
-    EXPECT_EQ(routes(findGraphPaths(g, 100.0, 1000, Revisits::one, never)),
-              (std::multiset<std::vector<std::size_t>>{{0, 2, 1}, {0, 1}, {0, 2, 3, 4, 2, 1}, {0, 2, 4, 3, 2, 1}}));
 }
 
 TEST(PathGraph, ReturnsThePathsShortestFirstSoACapKeepsTheShortest)
