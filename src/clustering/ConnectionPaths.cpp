@@ -16,15 +16,21 @@ namespace ctopprm
         return shortened(bridgePath(clustering, bridge), ptc);
     }
 
+    ompl::geometric::PathGeometric ConnectionPaths::pathThrough(const std::vector<Vertex> &vertices) const
+    {
+        ompl::geometric::PathGeometric path(roadmap_.spaceInformation());
+        for (Vertex v : vertices)
+            path.append(roadmap_.state(v));
+        return path;
+    }
+
     std::shared_ptr<const ompl::geometric::PathGeometric>
     ConnectionPaths::shortened(const std::vector<Vertex> &vertices, const ompl::base::PlannerTerminationCondition &ptc)
     {
         const auto found = paths_.find(vertices);
         if (found != paths_.end())
             return found->second;
-        ompl::geometric::PathGeometric raw(roadmap_.spaceInformation());
-        for (Vertex v : vertices)
-            raw.append(roadmap_.state(v));
+        const auto raw = pathThrough(vertices);
         auto result = std::make_shared<const ompl::geometric::PathGeometric>(shortenPath(raw, uvdResolution_, ptc));
         // An interrupted shortening is valid but unfinished: do not remember it.
         if (!ptc)
@@ -54,6 +60,18 @@ namespace ctopprm
         const auto found = deformable_.find(key);
         if (found != deformable_.end())
             return found->second;
+        // Two roadmap paths whose chords at equal fractions are all free are
+        // deformable as they are: no shortening needed (a third of the
+        // clustering's motion checks on the windows maps; docs/benchmarks.md,
+        // "Connections deformable before shortening").
+        const auto freeAsTheyAre =
+            uvdEqualFractionsFree(pathThrough(key.first), pathThrough(key.second), uvdResolution_, ptc);
+        statistics_.add(Statistic::uvdChecks, 1);
+        if (freeAsTheyAre == true && !ptc)
+        {
+            deformable_.emplace(std::move(key), true);
+            return true;
+        }
         const auto first = shortened(key.first, ptc);
         const auto second = shortened(key.second, ptc);
         const auto answer = uvdDeformable(*first, *second, uvdResolution_, ptc);

@@ -18,6 +18,8 @@ namespace ctopprm
     /// shortened once and remembered by their roadmap vertices, and the UVD
     /// answers between them. A clustering pass that leaves a pair of clusters
     /// alone leaves its P_min and P_max unchanged, so nothing is checked twice.
+    /// Two paths are shortened only when their chords at equal fractions are
+    /// not all free as they are.
     /// Each UVD check it runs (cache hits not counted) is reported into the
     /// statistics.
     class ConnectionPaths
@@ -45,6 +47,9 @@ namespace ctopprm
         /// Whether the paths through the two vertex lists, shortened, are deformable; answers remembered.
         std::optional<bool> deformable(std::pair<std::vector<Vertex>, std::vector<Vertex>> key,
                                        const ompl::base::PlannerTerminationCondition &ptc);
+
+        /// The roadmap path through \p vertices.
+        ompl::geometric::PathGeometric pathThrough(const std::vector<Vertex> &vertices) const;
 
         /// The path through \p vertices, shortened, from the cache when it is there.
         std::shared_ptr<const ompl::geometric::PathGeometric>

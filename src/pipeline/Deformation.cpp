@@ -115,58 +115,76 @@ namespace ctopprm
         };
     } // namespace
 
+    namespace
+    {
+        std::optional<bool> deformable(const ompl::geometric::PathGeometric &a, const ompl::geometric::PathGeometric &b,
+                                       double uvdResolution, bool walk,
+                                       const ompl::base::PlannerTerminationCondition &ptc)
+        {
+            // The greedy walk breaks ties by which path it advances: the longer
+            // path always plays a, so the answer does not depend on the order.
+            if (b.length() > a.length())
+                return deformable(b, a, uvdResolution, walk, ptc);
+            const double longest = std::max(a.length(), b.length());
+            const auto n = std::max<std::size_t>(static_cast<std::size_t>(std::ceil(longest / uvdResolution)) + 1, 2);
+            const ArcLengthSamples pa(a, n);
+            const ArcLengthSamples pb(b, n);
+            Chords chords(pa, pb, uvdResolution, ptc);
+
+            std::optional<bool> allFree = true;
+            forEachCoarseToFine(n, [&](std::size_t k) {
+                allFree = chords.free(k, k);
+                return allFree == true;
+            });
+            if (allFree != false || !walk)
+                return allFree;
+
+            // A monotone walk from (0, 0) to (n-1, n-1): the diagonal step first,
+            // then the step that brings the two back towards equal fractions.
+            const auto band =
+                static_cast<std::size_t>(std::ceil(std::abs(a.length() - b.length()) / uvdResolution)) + 1;
+            std::size_t i = 0;
+            std::size_t j = 0;
+            while (i + 1 < n || j + 1 < n)
+            {
+                const std::pair<std::size_t, std::size_t> advanceA{i + 1, j};
+                const std::pair<std::size_t, std::size_t> advanceB{i, j + 1};
+                // Past the last sample of either, the diagonal step is skipped as out of range.
+                const std::array<std::pair<std::size_t, std::size_t>, 3> steps{
+                    std::make_pair(i + 1, j + 1), i <= j ? advanceA : advanceB, i <= j ? advanceB : advanceA};
+                bool moved = false;
+                for (const auto &[ni, nj] : steps)
+                {
+                    if (ni >= n || nj >= n || (ni > nj ? ni - nj : nj - ni) > band)
+                        continue;
+                    const auto free = chords.free(ni, nj);
+                    if (!free)
+                        return std::nullopt;
+                    if (*free)
+                    {
+                        i = ni;
+                        j = nj;
+                        moved = true;
+                        break;
+                    }
+                }
+                if (!moved)
+                    return false;
+            }
+            return true;
+        }
+    } // namespace
+
     std::optional<bool> uvdDeformable(const ompl::geometric::PathGeometric &a, const ompl::geometric::PathGeometric &b,
                                       double uvdResolution, const ompl::base::PlannerTerminationCondition &ptc)
     {
-        // The greedy walk breaks ties by which path it advances: the longer
-        // path always plays a, so the answer does not depend on the order.
-        if (b.length() > a.length())
-            return uvdDeformable(b, a, uvdResolution, ptc);
-        const double longest = std::max(a.length(), b.length());
-        const auto n = std::max<std::size_t>(static_cast<std::size_t>(std::ceil(longest / uvdResolution)) + 1, 2);
-        const ArcLengthSamples pa(a, n);
-        const ArcLengthSamples pb(b, n);
-        Chords chords(pa, pb, uvdResolution, ptc);
+        return deformable(a, b, uvdResolution, true, ptc);
+    }
 
-        std::optional<bool> allFree = true;
-        forEachCoarseToFine(n, [&](std::size_t k) {
-            allFree = chords.free(k, k);
-            return allFree == true;
-        });
-        if (allFree != false)
-            return allFree;
-
-        // A monotone walk from (0, 0) to (n-1, n-1): the diagonal step first,
-        // then the step that brings the two back towards equal fractions.
-        const auto band = static_cast<std::size_t>(std::ceil(std::abs(a.length() - b.length()) / uvdResolution)) + 1;
-        std::size_t i = 0;
-        std::size_t j = 0;
-        while (i + 1 < n || j + 1 < n)
-        {
-            const std::pair<std::size_t, std::size_t> advanceA{i + 1, j};
-            const std::pair<std::size_t, std::size_t> advanceB{i, j + 1};
-            // Past the last sample of either, the diagonal step is skipped as out of range.
-            const std::array<std::pair<std::size_t, std::size_t>, 3> steps{
-                std::make_pair(i + 1, j + 1), i <= j ? advanceA : advanceB, i <= j ? advanceB : advanceA};
-            bool moved = false;
-            for (const auto &[ni, nj] : steps)
-            {
-                if (ni >= n || nj >= n || (ni > nj ? ni - nj : nj - ni) > band)
-                    continue;
-                const auto free = chords.free(ni, nj);
-                if (!free)
-                    return std::nullopt;
-                if (*free)
-                {
-                    i = ni;
-                    j = nj;
-                    moved = true;
-                    break;
-                }
-            }
-            if (!moved)
-                return false;
-        }
-        return true;
+    std::optional<bool> uvdEqualFractionsFree(const ompl::geometric::PathGeometric &a,
+                                              const ompl::geometric::PathGeometric &b, double uvdResolution,
+                                              const ompl::base::PlannerTerminationCondition &ptc)
+    {
+        return deformable(a, b, uvdResolution, false, ptc);
     }
 } // namespace ctopprm

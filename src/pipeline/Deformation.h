@@ -40,6 +40,13 @@ namespace ctopprm
     std::optional<bool> uvdDeformable(const ompl::geometric::PathGeometric &a, const ompl::geometric::PathGeometric &b,
                                       double uvdResolution, const ompl::base::PlannerTerminationCondition &ptc);
 
+    /// The first test of uvdDeformable() alone: whether every chord of equal
+    /// fractions is free, the paper's UVD test. True implies uvdDeformable()
+    /// is true; false says nothing of it. Nothing when \p ptc fired first.
+    std::optional<bool> uvdEqualFractionsFree(const ompl::geometric::PathGeometric &a,
+                                              const ompl::geometric::PathGeometric &b, double uvdResolution,
+                                              const ompl::base::PlannerTerminationCondition &ptc);
+
     /// Calls \p visit(k) for the fractions k = 0..n-1 in the order in which
     /// uvdDeformable() tests them: every 2^j-th index for decreasing j, each
     /// index once, so a blocked region is met after a few tests whatever its

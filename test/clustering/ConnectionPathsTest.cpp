@@ -1,8 +1,12 @@
 #include "clustering/ConnectionPaths.h"
 
 #include "DiamondRoadmap.h"
+#include "pipeline/CheckCounts.h"
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
 
 using namespace ctopprm;
 
@@ -30,9 +34,30 @@ TEST(ConnectionPaths, AConnectionRoundBothSidesOfTheBlockIsNotDeformableAndCheck
     EXPECT_EQ(connections[0].shortest.u, test::DiamondRoadmap::a);
     EXPECT_EQ(connections[0].longest.u, test::DiamondRoadmap::b);
     EXPECT_EQ(paths.deformable(clustering, connections[0], never), false);
-    EXPECT_EQ(statistics[Statistic::uvdChecks], 1.0);
+    // The roadmap paths as they are, then shortened.
+    EXPECT_EQ(statistics[Statistic::uvdChecks], 2.0);
     EXPECT_EQ(paths.deformable(clustering, connections[0], never), false);
-    EXPECT_EQ(statistics[Statistic::uvdChecks], 1.0) << "the answer is remembered";
+    EXPECT_EQ(statistics[Statistic::uvdChecks], 2.0) << "the answer is remembered";
+}
+
+TEST(ConnectionPaths, AConnectionDeformableAsItIsIsNotShortened)
+{
+    // The diamond without its block: S-A-G and S-B-G see each other at every fraction.
+    test::DiamondRoadmap w;
+    w.si->setStateValidityChecker([](const ompl::base::State *) { return true; });
+    const auto clustering = clusterRoadmap(w.roadmap->graph(), {w.roadmap->start(), w.roadmap->goal()}, never);
+    const auto connections = findConnections(w.roadmap->graph(), clustering, never);
+    ASSERT_EQ(connections.size(), 1u);
+    PlannerStatistics statistics;
+    ConnectionPaths paths{*w.roadmap, 0.05, statistics};
+    const auto before = threadCheckCounts().motions;
+    EXPECT_EQ(paths.deformable(clustering, connections[0], never), true);
+    EXPECT_EQ(statistics[Statistic::uvdChecks], 1.0);
+    // At most one motion check a chord; a shortening would take one a point of each path.
+    const auto &g = w.roadmap->graph();
+    auto length = [&](Vertex u, Vertex v) { return g[boost::edge(u, v, g).first].length; };
+    const double longest = std::max(length(0, 2) + length(2, 1), length(0, 3) + length(3, 1));
+    EXPECT_LE(static_cast<double>(threadCheckCounts().motions - before), std::ceil(longest / 0.05) + 1);
 }
 
 TEST(ConnectionPaths, AnInterruptedCheckHasNoAnswerAndIsNotRemembered)

@@ -37,6 +37,7 @@ TEST(Deformation, PathsAroundOneObstacleOnEitherSideAreNotDeformable)
     ASSERT_TRUE(above.check());
     EXPECT_EQ(uvdDeformable(below, above, 0.05, never), false);
     EXPECT_EQ(uvdDeformable(above, below, 0.05, never), false);
+    EXPECT_EQ(uvdEqualFractionsFree(below, above, 0.05, never), false);
 }
 
 TEST(Deformation, PathsOnTheSameSideAreDeformable)
@@ -46,6 +47,7 @@ TEST(Deformation, PathsOnTheSameSideAreDeformable)
     const auto high = polyline(si, {{0.5, 2}, {1.2, 1.2}, {3.8, 1.2}, {4.5, 2}});
     EXPECT_EQ(uvdDeformable(low, high, 0.05, never), true);
     EXPECT_EQ(uvdDeformable(low, low, 0.05, never), true);
+    EXPECT_EQ(uvdEqualFractionsFree(low, high, 0.05, never), true);
 }
 
 namespace
@@ -106,6 +108,28 @@ TEST(Deformation, TautPathsRoundTheSameCornerAreDeformable)
     ASSERT_TRUE(b.check());
     EXPECT_EQ(uvdDeformable(a, b, 0.05, never), true);
     EXPECT_EQ(uvdDeformable(b, a, 0.05, never), true);
+}
+
+//  Over a wall and steeply down behind it, one path after a zigzag before
+//  it: at equal fractions the direct one is on its way down while the
+//  other is still on top, and their chord cuts through the wall. Letting
+//  the longer one run ahead sees they are one class.
+//
+//  y 3 +---------------------+
+//      |  /\   .--.          |
+//    2 | /  \_/|XX|\         |
+//      |/      |XX| \____    |
+//    0 +-------+--+----------+ x
+//      0       4  5          10
+TEST(Deformation, EqualFractionsBlockedYetDeformable)
+{
+    const auto si = planarWorld(10, 3, {{4, 0, 5, 2}}, 0.001);
+    const auto direct = polyline(si, {{1, 1}, {4, 2.1}, {5, 2.1}, {5.5, 0.5}, {9, 0.5}});
+    const auto zigzag = polyline(si, {{1, 1}, {2, 2.8}, {3, 1.2}, {4, 2.1}, {5, 2.1}, {5.5, 0.5}, {9, 0.5}});
+    ASSERT_TRUE(direct.check());
+    ASSERT_TRUE(zigzag.check());
+    EXPECT_EQ(uvdEqualFractionsFree(direct, zigzag, 0.05, never), false);
+    EXPECT_EQ(uvdDeformable(direct, zigzag, 0.05, never), true);
 }
 
 //  A wall with two windows: the way through the far window is twice as long
