@@ -20,7 +20,8 @@ namespace ctopprm
      *
      * The pipeline: a dense roadmap from informed sampling (an ellipsoid with
      * foci at start and goal when the objective is path length and the space
-     * is R^n, uniform otherwise); clustering by a multi-source Dijkstra from
+     * is R^n, uniform otherwise), with a share of bridge-test samples in
+     * narrow passages (`bridge_share`); clustering by a multi-source Dijkstra from
      * the start and the goal; new centroids where the shortest and the longest
      * connection between two clusters are not uniform-visibility-deformable
      * (UVD) into each other; a sparse graph of the clusters; a length-bounded
