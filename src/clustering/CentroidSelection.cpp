@@ -109,8 +109,8 @@ namespace ctopprm
             const auto connections = findConnections(graph, clustering, ptc, bridgeDistance);
             auto centroid = chooseCentroid(connections, clustering, connectionDeformable);
             if (!centroid && !ptc)
-                centroid = chooseCycleCentroid(widestCycles(graph, clustering, vertexDistance, ptc), clustering,
-                                               cycleDeformable);
+                centroid = chooseCycleCentroid(widestCycles(graph, clustering, vertexDistance, cyclesPerCluster, ptc),
+                                               clustering, cycleDeformable);
             if (!centroid && !ptc && clustering.clusterCount() < settings.minClusters)
                 centroid = chooseLongestConnectionCentroid(connections, clustering);
             if (!centroid || ptc)

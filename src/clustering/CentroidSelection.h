@@ -42,6 +42,14 @@ namespace ctopprm
         unsigned int maxClusters{};
     };
 
+    /// The cycles of each cluster tested for a wrap round an obstacle,
+    /// widest first. One was too few: a cluster through two windows of a
+    /// wall 1.5 m thick closes a cycle round the wall between them whose
+    /// two branches run either side of it, about as wide as a short fat
+    /// cycle in open space (1-3-1, seed 1). The deformable ones are mostly
+    /// answered by the equal-fraction test without shortening.
+    constexpr std::size_t cyclesPerCluster = 3;
+
     /// The clustering stage's settings from the fields of the same names of \p settings.
     RefinementSettings refinementSettings(const CTopPRMSettings &settings);
 

@@ -182,10 +182,17 @@ namespace ctopprm
     } // namespace
 
     std::vector<ClusterCycle> widestCycles(const RoadmapGraph &graph, const Clustering &c,
-                                           const VertexDistance &distance,
+                                           const VertexDistance &distance, std::size_t perCluster,
                                            const ompl::base::PlannerTerminationCondition &ptc)
     {
-        std::vector<std::optional<ClusterCycle>> best(c.clusterCount());
+        // Each cluster's widest cycles so far, widest first, with their halfway vertices.
+        struct Found
+        {
+            ClusterCycle cycle;
+            Vertex halfU;
+            Vertex halfV;
+        };
+        std::vector<std::vector<Found>> best(c.clusterCount());
         PeriodicCheck stop(ptc, 64);
         for (const auto e : boost::make_iterator_range(boost::edges(graph)))
         {
@@ -194,22 +201,41 @@ namespace ctopprm
             const Vertex u = boost::source(e, graph);
             const Vertex v = boost::target(e, graph);
             const int k = c.cluster[u];
-            if (k == Clustering::unreached || k != c.cluster[v] || c.parent[u] == v || c.parent[v] == u)
+            if (k == Clustering::unreached || k != c.cluster[v] || c.parent[u] == v || c.parent[v] == u ||
+                perCluster == 0)
                 continue;
             const Vertex top = commonAncestor(c, u, v);
             const double length = c.distance[u] + graph[e].length + c.distance[v] - 2.0 * c.distance[top];
-            auto &slot = best[static_cast<std::size_t>(k)];
+            auto &kept = best[static_cast<std::size_t>(k)];
             // The two halfway vertices are at most half the cycle apart.
-            if (slot && length / 2.0 <= slot->width)
+            if (kept.size() == perCluster && length / 2.0 <= kept.back().cycle.width)
                 continue;
-            const double width = distance(halfway(c, u, top), halfway(c, v, top));
-            if (!slot || width > slot->width)
-                slot = ClusterCycle{k, u, v, length, width};
+            const Vertex halfU = halfway(c, u, top);
+            const Vertex halfV = halfway(c, v, top);
+            const Found found{{k, u, v, length, distance(halfU, halfV)}, halfU, halfV};
+            // Cycles whose branches pass near the same halfway points are one
+            // cycle closed by edges side by side: the widest stands for them.
+            const auto same = std::find_if(kept.begin(), kept.end(), [&](const Found &other) {
+                const double apart = std::min(distance(halfU, other.halfU) + distance(halfV, other.halfV),
+                                              distance(halfU, other.halfV) + distance(halfV, other.halfU));
+                return apart < std::min(found.cycle.width, other.cycle.width) / 2.0;
+            });
+            if (same != kept.end())
+            {
+                if (same->cycle.width >= found.cycle.width)
+                    continue;
+                kept.erase(same);
+            }
+            kept.insert(std::upper_bound(kept.begin(), kept.end(), found,
+                                         [](const Found &x, const Found &y) { return x.cycle.width > y.cycle.width; }),
+                        found);
+            if (kept.size() > perCluster)
+                kept.pop_back();
         }
         std::vector<ClusterCycle> cycles;
-        for (const auto &slot : best)
-            if (slot)
-                cycles.push_back(*slot);
+        for (const auto &kept : best)
+            for (const auto &found : kept)
+                cycles.push_back(found.cycle);
         return cycles;
     }
 

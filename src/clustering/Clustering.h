@@ -89,14 +89,16 @@ namespace ctopprm
     /// The distance in the space between two roadmap vertices.
     using VertexDistance = std::function<double(Vertex, Vertex)>;
 
-    /// For each cluster that has one, its widest cycle (by \p distance), in
-    /// cluster order; nothing when \p ptc fires first (O(edges x tree
-    /// depth)). Width, not length: a cluster's longest cycles are mostly
+    /// For each cluster, its \p perCluster widest cycles (by \p distance),
+    /// widest first, in cluster order, no two with their halfway vertices
+    /// nearer than half the narrower's width (one cycle closed by edges side
+    /// by side); nothing when \p
+    /// ptc fires first (O(edges x tree depth)). Width, not length: a cluster's longest cycles are mostly
     /// thin ones between two tree branches that fan out side by side, while
     /// one round an obstacle has branches as far apart as the obstacle is
     /// wide (docs/benchmarks.md, "The widest cycle").
     std::vector<ClusterCycle> widestCycles(const RoadmapGraph &graph, const Clustering &clustering,
-                                           const VertexDistance &distance,
+                                           const VertexDistance &distance, std::size_t perCluster,
                                            const ompl::base::PlannerTerminationCondition &ptc);
 
     /// The two tree paths of \p cycle: centroid ... u, v and centroid ... v.

@@ -173,7 +173,7 @@ TEST(Clustering, FindsTheCycleOfEachCluster)
         const std::set<Vertex> ends{x, y};
         return ends == std::set<Vertex>{1, 5} ? 2.0 : 100.0;
     };
-    const auto cycles = widestCycles(g, c, distance, ompl::base::plannerNonTerminatingCondition());
+    const auto cycles = widestCycles(g, c, distance, 1, ompl::base::plannerNonTerminatingCondition());
     ASSERT_EQ(cycles.size(), 1u);
     EXPECT_EQ(cycles[0].cluster, 0);
     // The ring: 1 + 1 + 1 + 2 + 1 + 1 = 7.
@@ -208,12 +208,18 @@ TEST(Clustering, TakesTheWidestCycleNotTheLongest)
     edge(4, 8);
     edge(10, 12);
     const auto c = clusterRoadmap(g, {0}, ompl::base::plannerNonTerminatingCondition());
-    const auto cycles = widestCycles(g, c, distance, ompl::base::plannerNonTerminatingCondition());
+    const auto cycles = widestCycles(g, c, distance, 1, ompl::base::plannerNonTerminatingCondition());
     ASSERT_EQ(cycles.size(), 1u);
     // The thin cycle is 8.2 long and 0.2 wide (a2 to b2); the wide one 6.8 long and 2 wide (c1 to d1).
     EXPECT_EQ(std::set<Vertex>({cycles[0].u, cycles[0].v}), std::set<Vertex>({10, 12}));
     EXPECT_NEAR(cycles[0].width, 2.0, 1e-12);
     EXPECT_NEAR(cycles[0].length, 2 * (std::sqrt(2.0) + 1) + 2, 1e-12);
+    // Two a cluster: the thin one second.
+    const auto two = widestCycles(g, c, distance, 2, ompl::base::plannerNonTerminatingCondition());
+    ASSERT_EQ(two.size(), 2u);
+    EXPECT_EQ(std::set<Vertex>({two[0].u, two[0].v}), std::set<Vertex>({10, 12}));
+    EXPECT_EQ(std::set<Vertex>({two[1].u, two[1].v}), std::set<Vertex>({4, 8}));
+    EXPECT_NEAR(two[1].width, 0.2, 1e-12);
 }
 
 TEST(Clustering, ATreeHasNoCycle)
@@ -225,7 +231,7 @@ TEST(Clustering, ATreeHasNoCycle)
     // An edge between two clusters closes no cycle inside either.
     EXPECT_TRUE(widestCycles(
                     g, clusterRoadmap(g, {0, 3}, ompl::base::plannerNonTerminatingCondition()),
-                    [](Vertex, Vertex) { return 1.0; }, ompl::base::plannerNonTerminatingCondition())
+                    [](Vertex, Vertex) { return 1.0; }, 3, ompl::base::plannerNonTerminatingCondition())
                     .empty());
 }
 
