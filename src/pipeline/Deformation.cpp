@@ -14,12 +14,13 @@ namespace ctopprm
 {
     namespace
     {
-        /// The chords between the samples of two paths. The diagonal's answers
-        /// are kept (the walk meets again those the first pass tested); of
-        /// the others only the last few: a monotone walk asks for a chord
-        /// only from two consecutive positions. So each chord is tested once,
-        /// in memory of the order of the sample count, freed in one piece
-        /// (a map of every chord of a fine check took 10 ms to free).
+        /// The chords between the samples of two paths, the last few answers
+        /// kept: a monotone walk asks for a chord only from two consecutive
+        /// positions. Nothing of the order of the sample count is allocated:
+        /// a fine check has hundreds of thousands of samples, and zeroing a
+        /// table of them kept the termination condition waiting 3 ms (page
+        /// faults; a map of every chord took 10 ms to free). The walk may
+        /// test again a few chords of equal fractions the first pass tested.
         class Chords
         {
         public:
@@ -31,7 +32,6 @@ namespace ctopprm
                 , stop_(ptc, 32)
                 , p_(a.spaceInformation()->allocState())
                 , q_(a.spaceInformation()->allocState())
-                , diagonal_(a.size())
             {}
             ~Chords()
             {
@@ -44,8 +44,6 @@ namespace ctopprm
             /// Whether chord a[i]-b[j] is free; nothing once ptc has fired.
             std::optional<bool> free(std::size_t i, std::size_t j)
             {
-                if (i == j && diagonal_[i])
-                    return diagonal_[i];
                 for (const auto &r : recent_)
                     if (r.i == i && r.j == j)
                         return r.free;
@@ -54,9 +52,7 @@ namespace ctopprm
                 a_.state(i, p_);
                 b_.state(j, q_);
                 const auto answer = visible(p_, q_);
-                if (answer && i == j)
-                    diagonal_[i] = answer;
-                else if (answer)
+                if (answer)
                 {
                     recent_[next_] = {i, j, *answer};
                     next_ = (next_ + 1) % recent_.size();
@@ -103,7 +99,6 @@ namespace ctopprm
             PeriodicCheck stop_;   ///< a chord is cheap: ptc is asked every 32
             ompl::base::State *p_; ///< the chord's ends, written for each test
             ompl::base::State *q_;
-            std::vector<std::optional<bool>> diagonal_; ///< nothing where not tested yet
             struct Tested
             {
                 std::size_t i{std::numeric_limits<std::size_t>::max()};
