@@ -106,14 +106,19 @@ namespace ctopprm
                 to[i] = from[i] + deviation * rng_.gaussian01();
             return si_->satisfiesBounds(out);
         }
+        // A space's interpolate() need not allow its output to be an input.
+        ompl::base::State *towards = si_->allocState();
         if (fallback_)
-            fallback_->sampleUniform(out);
+            fallback_->sampleUniform(towards);
         else
-            sampleUniform(space.get(), out);
-        const double length = si_->distance(near, out);
+            sampleUniform(space.get(), towards);
+        const double length = si_->distance(near, towards);
         const double step = std::abs(deviation * rng_.gaussian01());
         if (length > step)
-            space->interpolate(near, out, step / length, out);
+            space->interpolate(near, towards, step / length, out);
+        else
+            si_->copyState(out, towards);
+        si_->freeState(towards);
         return si_->satisfiesBounds(out);
     }
 
@@ -215,18 +220,20 @@ namespace ctopprm
                       double deviation, unsigned long long &budget, const ompl::base::PlannerTerminationCondition &ptc)
     {
         ompl::base::State *end = si.allocState();
+        ompl::base::State *other = si.allocState();
         bool found = false;
         while (!found && budget > 0 && !ptc)
         {
             --budget;
             if (!sampler.sample(end) || countedIsValid(si, end))
                 continue;
-            if (!sampler.sampleNear(end, deviation, out) || countedIsValid(si, out))
+            if (!sampler.sampleNear(end, deviation, other) || countedIsValid(si, other))
                 continue;
-            si.getStateSpace()->interpolate(end, out, 0.5, out);
+            si.getStateSpace()->interpolate(end, other, 0.5, out);
             found = countedIsValid(si, out);
         }
         si.freeState(end);
+        si.freeState(other);
         return found;
     }
 } // namespace ctopprm
