@@ -170,6 +170,12 @@ namespace ctopprm
                 observer(stage, round, list);
         };
         std::vector<ompl::geometric::PathGeometric> distinct;
+        // Stopped early, the first round's classes: they were pruned with
+        // slack, so pruned again at kappa_s itself.
+        auto stoppedEarly = [&]() {
+            pruneLong(distinct, settings.kappaS);
+            return std::move(distinct);
+        };
         const std::vector<ompl::geometric::PathGeometric> *input = &paths;
         for (unsigned int round = 1; round <= 2; ++round)
         {
@@ -177,7 +183,7 @@ namespace ctopprm
             for (const auto &p : *input)
             {
                 if (ptc)
-                    return distinct;
+                    return stoppedEarly();
                 shortened.push_back(shortenPath(p, settings.uvdResolution, ptc));
             }
             observe(PathStage::shortened, round, shortened);
@@ -186,12 +192,12 @@ namespace ctopprm
             auto kept = keepDistinct(std::move(shortened), settings.uvdResolution, ptc, statistics);
             // An interrupted second round may have lost classes the first one kept.
             if (ptc && round > 1)
-                return distinct;
+                return stoppedEarly();
             distinct = std::move(kept);
             observe(PathStage::distinct, round, distinct);
             input = &distinct;
             if (ptc)
-                return distinct;
+                return stoppedEarly();
         }
         return distinct;
     }

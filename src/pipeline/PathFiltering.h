@@ -33,7 +33,8 @@ namespace ctopprm
     /// observer, when set, sees the paths after each step of each round.
     ///
     /// When \p ptc fires it returns the paths that had passed the filter so
-    /// far (distinct, sorted), possibly none.
+    /// far (distinct, sorted, none longer than kappaS x the first), possibly
+    /// none.
     std::vector<ompl::geometric::PathGeometric> filterPaths(std::vector<ompl::geometric::PathGeometric> paths,
                                                             const FilterSettings &settings,
                                                             const ompl::base::PlannerTerminationCondition &ptc,

@@ -148,3 +148,26 @@ TEST(PathFiltering, TheFirstRoundPrunesWithSlackAndTheSecondAtKappaS)
     ASSERT_EQ(kept.size(), 1u);
     EXPECT_LT(kept[0].length(), 6.3);
 }
+
+TEST(PathFiltering, StoppedInTheSecondRoundItStillPrunesAtKappaS)
+{
+    // The world of the test above; the time runs out once the first round
+    // has kept both paths, the upper one within its slack only.
+    const auto si = test::planarWorld(8, 6, {{2, 2.5, 6, 4.5}}, 0.0005);
+    const auto low = test::polyline(si, {{1, 3}, {2, 2.45}, {6, 2.45}, {7, 3}});
+    const auto high = test::polyline(si, {{1, 3}, {2, 4.55}, {6, 4.55}, {7, 3}});
+    bool firstRoundDone = false;
+    const PathsObserver observer = [&](PathStage stage, unsigned int round, const auto &paths) {
+        if (stage == PathStage::distinct && round == 1)
+        {
+            EXPECT_EQ(paths.size(), 2u);
+            firstRoundDone = true;
+        }
+    };
+    const ompl::base::PlannerTerminationCondition stop([&] { return firstRoundDone; });
+    PlannerStatistics statistics;
+    const auto kept = filterPaths({high, low}, filter(1.15, 0.01), stop, statistics, observer);
+    ASSERT_TRUE(firstRoundDone);
+    ASSERT_EQ(kept.size(), 1u);
+    EXPECT_LT(kept[0].length(), 6.3);
+}
