@@ -97,12 +97,11 @@ namespace ctopprm
             return paths.deformable(clustering, c, ptc).value_or(true);
         };
         const auto &si = *roadmap.spaceInformation();
-        const BridgeDistance bridgeDistance = [&](const ClusterBridge &x, const ClusterBridge &y) {
-            return si.distance(roadmap.state(x.u), roadmap.state(y.u)) +
-                   si.distance(roadmap.state(x.v), roadmap.state(y.v));
-        };
         const VertexDistance vertexDistance = [&](Vertex x, Vertex y) {
             return si.distance(roadmap.state(x), roadmap.state(y));
+        };
+        const BridgeDistance bridgeDistance = [&](const ClusterBridge &x, const ClusterBridge &y) {
+            return vertexDistance(x.u, y.u) + vertexDistance(x.v, y.v);
         };
         while (clustering.clusterCount() < settings.maxClusters && !ptc)
         {

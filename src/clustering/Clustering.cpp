@@ -192,6 +192,8 @@ namespace ctopprm
             Vertex halfU;
             Vertex halfV;
         };
+        if (perCluster == 0)
+            return {};
         std::vector<std::vector<Found>> best(c.clusterCount());
         PeriodicCheck stop(ptc, 64);
         for (const auto e : boost::make_iterator_range(boost::edges(graph)))
@@ -201,8 +203,7 @@ namespace ctopprm
             const Vertex u = boost::source(e, graph);
             const Vertex v = boost::target(e, graph);
             const int k = c.cluster[u];
-            if (k == Clustering::unreached || k != c.cluster[v] || c.parent[u] == v || c.parent[v] == u ||
-                perCluster == 0)
+            if (k == Clustering::unreached || k != c.cluster[v] || c.parent[u] == v || c.parent[v] == u)
                 continue;
             const Vertex top = commonAncestor(c, u, v);
             const double length = c.distance[u] + graph[e].length + c.distance[v] - 2.0 * c.distance[top];

@@ -108,10 +108,7 @@ namespace ctopprm
             std::array<Tested, 6> recent_{}; ///< the last off-diagonal answers, a ring
             std::size_t next_{0};
         };
-    } // namespace
 
-    namespace
-    {
         std::optional<bool> deformable(const ompl::geometric::PathGeometric &a, const ompl::geometric::PathGeometric &b,
                                        double uvdResolution, bool walk,
                                        const ompl::base::PlannerTerminationCondition &ptc)

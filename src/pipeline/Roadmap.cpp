@@ -150,12 +150,14 @@ namespace ctopprm
         const double deviation = bridges.scale * std::pow(sampler_.regionMeasure() / std::max(1u, settings_.samples),
                                                           1.0 / std::max(1u, si->getStateDimension()));
         auto wanted = [&](unsigned int n) { return roadmap_.vertexCount() - first < n; };
-        while (wanted(count - bridgeCount) && sampleValid(sampler_, *si, candidate, budget, ptc))
-            neighbours_->index.add(roadmap_.addVertex(candidate));
+        auto addUniform = [&](unsigned int until) {
+            while (wanted(until) && sampleValid(sampler_, *si, candidate, budget, ptc))
+                neighbours_->index.add(roadmap_.addVertex(candidate));
+        };
+        addUniform(count - bridgeCount);
         while (bridgeCount > 0 && wanted(count) && sampleBridge(sampler_, *si, candidate, deviation, bridgeBudget, ptc))
             neighbours_->index.add(roadmap_.addVertex(candidate));
-        while (wanted(count) && sampleValid(sampler_, *si, candidate, budget, ptc))
-            neighbours_->index.add(roadmap_.addVertex(candidate));
+        addUniform(count);
         si->freeState(candidate);
 
         // Every vertex not yet joined tries its k nearest, so the first batch
