@@ -83,6 +83,31 @@ namespace ctopprm::test
         return ss;
     }
 
+    //  y
+    // 16 +--------------------------------------+
+    //    |                                  G   |   two walls with tunnels:
+    // 11 |##| |#######################| |#######|   the upper has a second
+    //    |  |_|                      (|_|)      |   tunnel when asked
+    //  6 |############################| |#######|
+    //    |   S                                  |
+    //  0 +--------------------------------------+ x
+    //    0  1 3.4                   15 17.4     20
+    /// The walls world: x in [0, 20], y in [0, 16]; the lower wall's tunnel
+    /// is x in (15, 17.4), the upper wall's x in (1, 3.4) and, with
+    /// \p secondUpperTunnel, x in (16, 18.4).
+    inline ompl::base::SpaceInformationPtr tunnelWalls(bool secondUpperTunnel)
+    {
+        std::vector<Rect> walls{{0, 6, 15, 7.5}, {17.4, 6, 20, 7.5}, {0, 11, 1, 12.5}};
+        if (secondUpperTunnel)
+        {
+            walls.push_back({3.4, 11, 16, 12.5});
+            walls.push_back({18.4, 11, 20, 12.5});
+        }
+        else
+            walls.push_back({3.4, 11, 20, 12.5});
+        return planarWorld(20, 16, walls, 0.001);
+    }
+
     /// One state at (x, y) of a planar world; the caller frees it.
     inline ompl::base::State *point(const ompl::base::SpaceInformationPtr &si, double x, double y)
     {

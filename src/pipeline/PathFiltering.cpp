@@ -10,20 +10,33 @@
 
 namespace ctopprm
 {
-    void pruneLong(std::vector<ompl::geometric::PathGeometric> &paths, double kappaS)
-    {
-        if (paths.empty())
-            return;
-        double shortest = paths.front().length();
-        for (const auto &p : paths)
-            shortest = std::min(shortest, p.length());
-        paths.erase(
-            std::remove_if(paths.begin(), paths.end(), [&](const auto &p) { return p.length() > kappaS * shortest; }),
-            paths.end());
-    }
-
     namespace
     {
+        double shortestLength(const std::vector<ompl::geometric::PathGeometric> &paths)
+        {
+            double shortest = paths.front().length();
+            for (const auto &p : paths)
+                shortest = std::min(shortest, p.length());
+            return shortest;
+        }
+
+        using Shortening = ompl::geometric::PathGeometric (*)(const ompl::geometric::PathGeometric &, double,
+                                                              const ompl::base::PlannerTerminationCondition &);
+
+        /// A class is never pruned because the pull stopped short of its
+        /// shortest path: the paths beyond the bound are given \p again
+        /// first.
+        void shortenTheLongAgain(std::vector<ompl::geometric::PathGeometric> &paths, double kappaS, Shortening again,
+                                 double uvdResolution, const ompl::base::PlannerTerminationCondition &ptc)
+        {
+            if (paths.empty())
+                return;
+            const double bound = kappaS * shortestLength(paths);
+            for (auto &p : paths)
+                if (!ptc && p.length() > bound)
+                    p = again(p, uvdResolution, ptc);
+        }
+
         struct Candidate
         {
             ompl::geometric::PathGeometric path;
@@ -118,6 +131,16 @@ namespace ctopprm
         }
     } // namespace
 
+    void pruneLong(std::vector<ompl::geometric::PathGeometric> &paths, double kappaS)
+    {
+        if (paths.empty())
+            return;
+        const double shortest = shortestLength(paths);
+        paths.erase(
+            std::remove_if(paths.begin(), paths.end(), [&](const auto &p) { return p.length() > kappaS * shortest; }),
+            paths.end());
+    }
+
     std::vector<ompl::geometric::PathGeometric> keepDistinct(std::vector<ompl::geometric::PathGeometric> paths,
                                                              double uvdResolution,
                                                              const ompl::base::PlannerTerminationCondition &ptc,
@@ -179,15 +202,27 @@ namespace ctopprm
         const std::vector<ompl::geometric::PathGeometric> *input = &paths;
         for (unsigned int round = 1; round <= 2; ++round)
         {
+            // The second round's paths are the classes returned: each is
+            // tightened, not only shortened again. Before a prune, the first
+            // round cuts the corners of the paths beyond its bound (cheap: a
+            // corner against an obstacle costs one check, and most raw paths
+            // there are far beyond it) and the second tightens them again. On
+            // windows-1s-3-1s with its own kappa_s this keeps the third class
+            // in 99 runs of 100 instead of 66 (docs/benchmarks.md, "Cut
+            // corners").
+            const Shortening shorten = round > 1 ? tightenPath : shortenPath;
+            const Shortening again = round > 1 ? tightenPath : cutCorners;
             std::vector<ompl::geometric::PathGeometric> shortened;
             for (const auto &p : *input)
             {
                 if (ptc)
                     return stoppedEarly();
-                shortened.push_back(shortenPath(p, settings.uvdResolution, ptc));
+                shortened.push_back(shorten(p, settings.uvdResolution, ptc));
             }
+            const double bound = round > 1 ? settings.kappaS : firstPruneSlack * settings.kappaS;
+            shortenTheLongAgain(shortened, bound, again, settings.uvdResolution, ptc);
             observe(PathStage::shortened, round, shortened);
-            pruneLong(shortened, round > 1 ? settings.kappaS : firstPruneSlack * settings.kappaS);
+            pruneLong(shortened, bound);
             observe(PathStage::pruned, round, shortened);
             auto kept = keepDistinct(std::move(shortened), settings.uvdResolution, ptc, statistics);
             // An interrupted second round may have lost classes the first one kept.

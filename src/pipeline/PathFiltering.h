@@ -28,9 +28,13 @@ namespace ctopprm
     /// The post-processing CTopPRM shares with the paper's comparison methods
     /// (Algorithm 1, filterPaths): two rounds of shorten -> prune by kappa_s
     /// (the first by firstPruneSlack x kappa_s) -> keep the shortest path of
-    /// each UVD class; the result is sorted shortest first, pairwise not
-    /// UVD-deformable, and none is longer than kappaS x the first. Its UVD checks are counted in \p statistics; \p
-    /// observer, when set, sees the paths after each step of each round.
+    /// each UVD class. Unlike the paper, the second round tightens
+    /// (tightenPath()) the classes it returns, and a path the prune would
+    /// drop has its corners cut (the first round) or is tightened again (the
+    /// second) before it is judged. The result is sorted shortest first,
+    /// pairwise not UVD-deformable, and none is longer than kappaS x the
+    /// first. Its UVD checks are counted in \p statistics; \p observer, when
+    /// set, sees the paths after each step of each round.
     ///
     /// When \p ptc fires it returns the paths that had passed the filter so
     /// far (distinct, sorted, none longer than kappaS x the first), possibly

@@ -1,9 +1,10 @@
 #include "pipeline/PathShortening.h"
 
 #include "pipeline/CheckCounts.h"
-
 #include "pipeline/PathSampling.h"
 #include "pipeline/PeriodicCheck.h"
+
+#include <algorithm>
 
 namespace ctopprm
 {
@@ -67,5 +68,68 @@ namespace ctopprm
         auto shortened = pull(backward, uvdResolution, ptc);
         shortened.reverse();
         return pull(shortened, uvdResolution, ptc);
+    }
+
+    ompl::geometric::PathGeometric cutCorners(const ompl::geometric::PathGeometric &path, double uvdResolution,
+                                              const ompl::base::PlannerTerminationCondition &ptc)
+    {
+        const auto &si = path.getSpaceInformation();
+        const std::size_t n = path.getStateCount();
+        if (n < 3)
+            return path;
+        const auto &space = si->getStateSpace();
+        ompl::geometric::PathGeometric result(si);
+        result.append(path.getState(0));
+        // The corner's first neighbour: the last chord's far end once a corner is cut.
+        ompl::base::State *previous = si->cloneState(path.getState(0));
+        ompl::base::State *a = si->allocState();
+        ompl::base::State *b = si->allocState();
+        ompl::base::State *freeA = si->allocState();
+        ompl::base::State *freeB = si->allocState();
+        PeriodicCheck stop(ptc, 16);
+        for (std::size_t i = 1; i + 1 < n && !stop.fired(); ++i)
+        {
+            const ompl::base::State *corner = path.getState(i);
+            const ompl::base::State *next = path.getState(i + 1);
+            const double longer = std::max(si->distance(previous, corner), si->distance(corner, next));
+            const double step = longer > uvdResolution ? uvdResolution / longer : 1.0;
+            // s stays below 1: a corner removed outright is the pull's work.
+            double cut = 0;
+            while (cut + step < 1.0 && !stop.fired())
+            {
+                space->interpolate(corner, previous, cut + step, a);
+                space->interpolate(corner, next, cut + step, b);
+                if (!countedCheckMotion(*si, a, b))
+                    break;
+                std::swap(a, freeA);
+                std::swap(b, freeB);
+                cut += step;
+            }
+            // The cut's own ends were never motion checks: a discrete
+            // validator checks other points of a piece of a checked motion.
+            if (cut > 0 && countedCheckMotion(*si, previous, freeA) && countedCheckMotion(*si, freeB, next))
+            {
+                result.append(freeA);
+                result.append(freeB);
+                si->copyState(previous, freeB);
+            }
+            else
+            {
+                result.append(corner);
+                si->copyState(previous, corner);
+            }
+        }
+        result.append(path.getState(n - 1));
+        for (auto *state : {previous, a, b, freeA, freeB})
+            si->freeState(state);
+        return stop.fired() ? path : result;
+    }
+
+    ompl::geometric::PathGeometric tightenPath(const ompl::geometric::PathGeometric &path, double uvdResolution,
+                                               const ompl::base::PlannerTerminationCondition &ptc)
+    {
+        // The pull's own vertices lie on the path it was given, in free
+        // space where a tangent to an obstacle left it: cut them too.
+        return cutCorners(shortenPath(cutCorners(path, uvdResolution, ptc), uvdResolution, ptc), uvdResolution, ptc);
     }
 } // namespace ctopprm

@@ -19,4 +19,28 @@ namespace ctopprm
     /// result of the last finished pass (\p path itself if none finished).
     ompl::geometric::PathGeometric shortenPath(const ompl::geometric::PathGeometric &path, double uvdResolution,
                                                const ompl::base::PlannerTerminationCondition &ptc);
+
+    /// Cuts each interior corner of \p path as deep as a free sweep allows:
+    /// the chord joining the points at fraction s of the corner's two
+    /// segments moves from the corner (s = 0) towards its neighbours, its
+    /// ends at most \p uvdResolution a step, until checkMotion rejects one;
+    /// the corner becomes the two ends of the last free chord, if the motions
+    /// to them from its neighbours pass too (every motion of the result
+    /// passed si->checkMotion). The chords sweep the cut-off triangle, so the
+    /// result keeps the class; a corner against an obstacle costs one motion
+    /// check.
+    ///
+    /// Why: shortenPath() stops at a corner in free space when neither of its
+    /// neighbours sees past it (a path that enters a tunnel at one edge,
+    /// leaves it near the other and turns back; windows-1s-3-1s's third class
+    /// came out 1.5 m longer in some runs than in others). When \p ptc fires
+    /// it returns \p path.
+    ompl::geometric::PathGeometric cutCorners(const ompl::geometric::PathGeometric &path, double uvdResolution,
+                                              const ompl::base::PlannerTerminationCondition &ptc);
+
+    /// cutCorners(), shortenPath(), cutCorners(): a path no longer than \p
+    /// path, closer to the shortest of its class than shortenPath() alone
+    /// gets.
+    ompl::geometric::PathGeometric tightenPath(const ompl::geometric::PathGeometric &path, double uvdResolution,
+                                               const ompl::base::PlannerTerminationCondition &ptc);
 } // namespace ctopprm

@@ -171,3 +171,27 @@ TEST(PathFiltering, StoppedInTheSecondRoundItStillPrunesAtKappaS)
     ASSERT_EQ(kept.size(), 1u);
     EXPECT_LT(kept[0].length(), 6.3);
 }
+
+TEST(PathFiltering, KeepsAClassThePullAloneLeavesBeyondKappaS)
+{
+    // The short class goes up through both right-hand tunnels; the long one
+    // turns back under the upper wall to its left tunnel and is 1.87x the
+    // short one once tight, but the pull alone leaves it 2.02x
+    // (PathShortening.TighteningCutsTheCornerThePullCannotSeePast).
+    const auto si = test::tunnelWalls(true);
+    const auto shortRaw = test::polyline(si, {{2, 1}, {15.5, 5.5}, {15.5, 8}, {17, 10.5}, {17, 13}, {18, 15}});
+    const auto longRaw = test::polyline(si, {{2, 1}, {16.8, 5}, {17.12, 7.42}, {2.33, 9.34}, {1.11, 12.32}, {18, 15}});
+    ASSERT_TRUE(shortRaw.check());
+    ASSERT_TRUE(longRaw.check());
+    PlannerStatistics statistics;
+    const auto kept = filterPaths({longRaw, shortRaw}, filter(1.9, 0.05), never, statistics);
+    ASSERT_EQ(kept.size(), 2u);
+    EXPECT_LE(kept[1].length(), 1.9 * kept[0].length());
+    for (const auto &p : kept)
+        EXPECT_TRUE(p.check());
+    // The long path still passes the upper wall's left tunnel.
+    bool leftTunnel = false;
+    for (unsigned int i = 0; i < kept[1].getStateCount(); ++i)
+        leftTunnel = leftTunnel || test::xy(kept[1].getState(i)).first < 4;
+    EXPECT_TRUE(leftTunnel);
+}

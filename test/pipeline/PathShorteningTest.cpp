@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 using namespace ctopprm;
 
 namespace
@@ -73,4 +75,61 @@ TEST(PathShortening, KeepsNoUncheckedPointWhereACoarseMotionCheckSteppedOverAnOb
     for (unsigned int i = 0; i < shortened.getStateCount(); ++i)
         EXPECT_TRUE(si->isValid(shortened.getState(i))) << "state " << i;
     EXPECT_LE(shortened.length(), path.length() + 1e-9);
+}
+
+TEST(PathShortening, TighteningCutsTheCornerThePullCannotSeePast)
+{
+    // Up through the lower tunnel, left under the upper wall, through its
+    // tunnel and right to G: the pull stops at the free corner in the lower
+    // tunnel, whose neighbours hug the tunnel's edges and see no further.
+    const auto si = test::tunnelWalls(false);
+    const auto raw = test::polyline(si, {{2, 1}, {16.8, 5}, {17.12, 7.42}, {2.33, 9.34}, {1.11, 12.32}, {18, 15}});
+    ASSERT_TRUE(raw.check());
+    // Taut over the tunnels' inner edges: S, (15, 6), (15, 7.5), (3.4, 11), (3.4, 12.5), G.
+    const double taut = std::hypot(13.0, 5.0) + 1.5 + std::hypot(11.6, 3.5) + 1.5 + std::hypot(14.6, 2.5);
+    auto pulled = raw;
+    for (int pass = 0; pass < 2; ++pass)
+        pulled = shortenPath(pulled, 0.05, never);
+    ASSERT_GT(pulled.length(), 1.05 * taut);
+    const auto tightened = tightenPath(pulled, 0.05, never);
+    EXPECT_TRUE(tightened.check());
+    EXPECT_GE(tightened.length(), taut - 1e-6);
+    EXPECT_LT(tightened.length(), 1.01 * taut);
+    EXPECT_EQ(test::xy(tightened.getState(0)), test::xy(raw.getState(0)));
+    EXPECT_EQ(test::xy(tightened.getState(static_cast<unsigned int>(tightened.getStateCount() - 1))),
+              test::xy(raw.getState(5)));
+}
+
+TEST(PathShortening, CutsAFreeCornerNearlyToItsNeighbours)
+{
+    const auto si = test::planarWorld(5, 4, {});
+    const auto corner = test::polyline(si, {{0, 0}, {2, 2}, {4, 0}});
+    const auto cut = cutCorners(corner, 0.1, never);
+    // The chord's ends step 0.1 m along the 2.83 m segments and stop short
+    // of the neighbours: 28 steps, 0.99 of the way.
+    ASSERT_EQ(cut.getStateCount(), 4u);
+    const double dx = 28 * 0.1 / std::sqrt(2.0);
+    EXPECT_NEAR(test::xy(cut.getState(1)).first, 2 - dx, 1e-9);
+    EXPECT_NEAR(test::xy(cut.getState(2)).first, 2 + dx, 1e-9);
+    EXPECT_LT(cut.length(), 4.02);
+}
+
+TEST(PathShortening, LeavesACornerAgainstAnObstacleAsItIs)
+{
+    // The corner wraps the box's corner (3, 1): the first chord cuts into it.
+    const auto si = test::planarWorld(5, 5, {{1, 1, 3, 3}}, 0.001);
+    const auto corner = test::polyline(si, {{0, 0.999}, {3.001, 0.999}, {3.001, 4}});
+    ASSERT_TRUE(corner.check());
+    const auto cut = cutCorners(corner, 0.1, never);
+    ASSERT_EQ(cut.getStateCount(), 3u);
+    EXPECT_EQ(test::xy(cut.getState(1)), test::xy(corner.getState(1)));
+}
+
+TEST(PathShortening, CutsNothingWhenStopped)
+{
+    const auto si = test::planarWorld(5, 4, {});
+    const auto corner = test::polyline(si, {{0, 0}, {2, 2}, {4, 0}});
+    const auto cut = cutCorners(corner, 0.1, ompl::base::PlannerTerminationCondition([] { return true; }));
+    EXPECT_EQ(cut.getStateCount(), 3u);
+    EXPECT_DOUBLE_EQ(cut.length(), corner.length());
 }
