@@ -401,22 +401,62 @@ namespace
         }
     }
 
-    /// The data of the paper's figure "performance with the increasing number of samples" on 1-3-1.
-    void samplesSweep(const Options &options, std::ostream &csv)
+    /// The least-squares slope of log y against log x.
+    double logLogSlope(const std::vector<double> &x, const std::vector<double> &y)
+    {
+        std::vector<double> lx, ly;
+        for (std::size_t i = 0; i < x.size(); ++i)
+        {
+            lx.push_back(std::log(x[i]));
+            ly.push_back(std::log(y[i]));
+        }
+        const double mx = mean(lx), my = mean(ly);
+        double sxy = 0, sxx = 0;
+        for (std::size_t i = 0; i < lx.size(); ++i)
+        {
+            sxy += (lx[i] - mx) * (ly[i] - my);
+            sxx += (lx[i] - mx) * (lx[i] - mx);
+        }
+        return sxy / sxx;
+    }
+
+    /// The data of the paper's figure "performance with the increasing number
+    /// of samples" on 1-3-1, and a table of it with the slope of the median
+    /// time against the samples on a log-log scale, beside the slope N log N
+    /// has over the same sample counts.
+    void samplesSweep(const Options &options, std::ostream &csv, std::ostream &table)
     {
         const Experiment e{scene::loadScene(options.scenes + "/windows-1-3-1.yaml"), 0, "windows", "1-3-1"};
         csv << "samples,seed,paths,classes,time_ms\n";
-        for (unsigned int samples : options.sweepSamples)
+        table << "\n### Samples sweep (windows 1-3-1, CTopPRM, swept_sphere, " << options.sweepRuns
+              << " runs a point)\n\n| samples | median ms | mean paths | all classes % |\n|---|---|---|---|\n";
+        std::vector<double> samples, medians, nLogN;
+        for (unsigned int n : options.sweepSamples)
+        {
+            std::vector<double> ms, paths;
+            int all = 0;
             for (unsigned int seed = 1; seed <= options.sweepRuns; ++seed)
             {
-                const auto r = runOnce(e, "CTopPRM", "swept_sphere", seed, options, samples);
+                const auto r = runOnce(e, "CTopPRM", "swept_sphere", seed, options, n);
                 std::set<std::string> classes;
                 for (const auto &p : r.paths)
                     if (std::find(e.scene.classes.begin(), e.scene.classes.end(), p.second) != e.scene.classes.end())
                         classes.insert(p.second);
-                csv << samples << "," << seed << "," << r.paths.size() << "," << classes.size() << "," << fixed(r.ms, 3)
+                csv << n << "," << seed << "," << r.paths.size() << "," << classes.size() << "," << fixed(r.ms, 3)
                     << "\n";
+                ms.push_back(r.ms);
+                paths.push_back(static_cast<double>(r.paths.size()));
+                all += classes.size() == e.scene.classes.size();
             }
+            table << "| " << n << " | " << fixed(median(ms), 1) << " | " << fixed(mean(paths), 2) << " | "
+                  << fixed(100.0 * all / options.sweepRuns, 0) << " |\n";
+            samples.push_back(n);
+            medians.push_back(median(ms));
+            nLogN.push_back(n * std::log(static_cast<double>(n)));
+        }
+        if (samples.size() >= 2)
+            table << "\nSlope of log(median ms) against log(samples): " << fixed(logLogSlope(samples, medians), 2)
+                  << " (N log N over the same counts: " << fixed(logLogSlope(samples, nLogN), 2) << ")\n";
     }
 } // namespace
 
@@ -493,13 +533,13 @@ int main(int argc, char **argv)
             lossFunnel(tables, list, runs, validator);
             tableIII(tables, list, runs, validator, options);
         }
-        std::ofstream(fs::path(options.out) / "tables.md") << tables.str();
-        std::cout << tables.str();
         if (options.sweepRuns > 0)
         {
             std::ofstream csv(fs::path(options.out) / "sweep.csv");
-            samplesSweep(options, csv);
+            samplesSweep(options, csv, tables);
         }
+        std::ofstream(fs::path(options.out) / "tables.md") << tables.str();
+        std::cout << tables.str();
         if (options.plots)
         {
             const std::string plot = std::string(CTOPPRM_PYTHON) + " " + CTOPPRM_PLOT_SCRIPT + " " + options.out;
