@@ -202,15 +202,18 @@ namespace ctopprm
         const std::vector<ompl::geometric::PathGeometric> *input = &paths;
         for (unsigned int round = 1; round <= 2; ++round)
         {
-            // The second round's paths are the classes returned: each is
-            // tightened, not only shortened again. Before a prune, the first
+            // The first round pulls each raw path once: the classes it keeps
+            // are shortened again, and a second pull of every raw path cost a
+            // quarter of the building's filtering checks for the same classes
+            // (docs/benchmarks.md, "One pull"). The second round's paths are
+            // the classes returned: each is tightened. Before a prune, the first
             // round cuts the corners of the paths beyond its bound (cheap: a
             // corner against an obstacle costs one check, and most raw paths
             // there are far beyond it) and the second tightens them again. On
             // windows-1s-3-1s with its own kappa_s this keeps the third class
-            // in 99 runs of 100 instead of 66 (docs/benchmarks.md, "Cut
+            // in 98 runs of 100 instead of 66 (docs/benchmarks.md, "Cut
             // corners").
-            const Shortening shorten = round > 1 ? tightenPath : shortenPath;
+            const Shortening shorten = round > 1 ? tightenPath : pullForward;
             const Shortening again = round > 1 ? tightenPath : cutCorners;
             std::vector<ompl::geometric::PathGeometric> shortened;
             for (const auto &p : *input)

@@ -49,8 +49,12 @@ namespace ctopprm
                 complete = !stop.fired() && reach > anchor;
                 if (complete)
                 {
-                    dense.state(reach, anchorState);
-                    result.append(anchorState);
+                    // Reaching only a repeated vertex of the path moves the
+                    // anchor but adds no zero-length motion.
+                    dense.state(reach, next);
+                    if (si->distance(anchorState, next) > 0)
+                        result.append(next);
+                    std::swap(anchorState, next);
                     anchor = reach;
                 }
             }
@@ -68,6 +72,12 @@ namespace ctopprm
         auto shortened = pull(backward, uvdResolution, ptc);
         shortened.reverse();
         return pull(shortened, uvdResolution, ptc);
+    }
+
+    ompl::geometric::PathGeometric pullForward(const ompl::geometric::PathGeometric &path, double uvdResolution,
+                                               const ompl::base::PlannerTerminationCondition &ptc)
+    {
+        return pull(path, uvdResolution, ptc);
     }
 
     ompl::geometric::PathGeometric cutCorners(const ompl::geometric::PathGeometric &path, double uvdResolution,
@@ -91,11 +101,19 @@ namespace ctopprm
         {
             const ompl::base::State *corner = path.getState(i);
             const ompl::base::State *next = path.getState(i + 1);
+            // A vertex within Delta d of the last one kept splits a corner in
+            // two, each with a segment too short to cut along: it is dropped
+            // when the motion past it is free (a triangle narrower than
+            // Delta d, which the sweeps ignore anyway).
+            if (si->distance(previous, corner) < uvdResolution && countedCheckMotion(*si, previous, next))
+                continue;
             const double longer = std::max(si->distance(previous, corner), si->distance(corner, next));
             const double step = longer > uvdResolution ? uvdResolution / longer : 1.0;
-            // s stays below 1: a corner removed outright is the pull's work.
+            // The chord's ends stop at the segments' midpoints: a corner cut
+            // further would leave the next one a segment too short to cut
+            // along (removing a corner outright is the pull's work).
             double cut = 0;
-            while (cut + step < 1.0 && !stop.fired())
+            while (cut + step <= 0.5 && !stop.fired())
             {
                 space->interpolate(corner, previous, cut + step, a);
                 space->interpolate(corner, next, cut + step, b);

@@ -20,15 +20,22 @@ namespace ctopprm
     ompl::geometric::PathGeometric shortenPath(const ompl::geometric::PathGeometric &path, double uvdResolution,
                                                const ompl::base::PlannerTerminationCondition &ptc);
 
+    /// The forward pass of shortenPath() alone: half its checks, for paths
+    /// that are shortened again later.
+    ompl::geometric::PathGeometric pullForward(const ompl::geometric::PathGeometric &path, double uvdResolution,
+                                               const ompl::base::PlannerTerminationCondition &ptc);
+
     /// Cuts each interior corner of \p path as deep as a free sweep allows:
     /// the chord joining the points at fraction s of the corner's two
     /// segments moves from the corner (s = 0) towards its neighbours, its
-    /// ends at most \p uvdResolution a step, until checkMotion rejects one;
-    /// the corner becomes the two ends of the last free chord, if the motions
+    /// ends at most \p uvdResolution a step, until checkMotion rejects one
+    /// or s reaches 1/2; the corner becomes the two ends of the last free
+    /// chord, if the motions
     /// to them from its neighbours pass too (every motion of the result
     /// passed si->checkMotion). The chords sweep the cut-off triangle, so the
     /// result keeps the class; a corner against an obstacle costs one motion
-    /// check.
+    /// check. A vertex closer than \p uvdResolution to the last one kept is
+    /// dropped when the motion past it is free.
     ///
     /// Why: shortenPath() stops at a corner in free space when neither of its
     /// neighbours sees past it (a path that enters a tunnel at one edge,

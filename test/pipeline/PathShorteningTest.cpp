@@ -100,18 +100,30 @@ TEST(PathShortening, TighteningCutsTheCornerThePullCannotSeePast)
               test::xy(raw.getState(5)));
 }
 
-TEST(PathShortening, CutsAFreeCornerNearlyToItsNeighbours)
+TEST(PathShortening, CutsAFreeCornerUpToTheSegmentsMidpoints)
 {
     const auto si = test::planarWorld(5, 4, {});
     const auto corner = test::polyline(si, {{0, 0}, {2, 2}, {4, 0}});
     const auto cut = cutCorners(corner, 0.1, never);
-    // The chord's ends step 0.1 m along the 2.83 m segments and stop short
-    // of the neighbours: 28 steps, 0.99 of the way.
+    // The chord's ends step 0.1 m along the 2.83 m segments and stop at
+    // their midpoints: 14 steps, 0.49 of the way.
     ASSERT_EQ(cut.getStateCount(), 4u);
-    const double dx = 28 * 0.1 / std::sqrt(2.0);
+    const double dx = 14 * 0.1 / std::sqrt(2.0);
     EXPECT_NEAR(test::xy(cut.getState(1)).first, 2 - dx, 1e-9);
     EXPECT_NEAR(test::xy(cut.getState(2)).first, 2 + dx, 1e-9);
-    EXPECT_LT(cut.length(), 4.02);
+    EXPECT_NEAR(cut.length(), 4 * std::hypot(1.0, 1.0) - 2 * dx * std::sqrt(2.0) + 2 * dx, 1e-9);
+}
+
+TEST(PathShortening, DropsAVertexNextToTheLastOneKept)
+{
+    // (2, 2.05) is 0.05 m past (2, 2): a corner split in two, dropped.
+    const auto si = test::planarWorld(5, 4, {});
+    const auto split = test::polyline(si, {{0, 0}, {2, 2}, {2, 2.05}, {4, 0}});
+    const auto cut = cutCorners(split, 0.1, never);
+    ASSERT_EQ(cut.getStateCount(), 4u);
+    for (unsigned int i = 0; i < cut.getStateCount(); ++i)
+        EXPECT_NE(test::xy(cut.getState(i)), std::make_pair(2.0, 2.05)) << "state " << i;
+    EXPECT_LT(cut.length(), split.length());
 }
 
 TEST(PathShortening, LeavesACornerAgainstAnObstacleAsItIs)
