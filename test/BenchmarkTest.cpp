@@ -28,7 +28,8 @@ TEST(Benchmark, CTopPRMNextToPRMInOMPLsBenchmarkMakesAPlannerArenaDatabase)
     ctopprm::applySettings(*ctopprm, scene.defaultQuery().settings, ctopprm::OtherSettings::skip);
     benchmark.addPlanner(ctopprm);
     benchmark.addPlanner(std::make_shared<ompl::geometric::PRM>(ss->getSpaceInformation()));
-    ompl::tools::Benchmark::Request request(0.5, 4096.0, 2, 0.05, false, true, false);
+    // No console copy: OMPL would leave a .console file in the working directory.
+    ompl::tools::Benchmark::Request request(0.5, 4096.0, 2, 0.05, false, false, false);
     benchmark.benchmark(request);
 
     const auto dir = fs::temp_directory_path() / "ctopprm-benchmark-test";
