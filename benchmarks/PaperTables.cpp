@@ -448,10 +448,10 @@ namespace
                 paths.push_back(static_cast<double>(r.paths.size()));
                 all += classes.size() == e.scene.classes.size();
             }
-            table << "| " << n << " | " << fixed(median(ms), 1) << " | " << fixed(mean(paths), 2) << " | "
-                  << fixed(100.0 * all / options.sweepRuns, 0) << " |\n";
             samples.push_back(n);
             medians.push_back(median(ms));
+            table << "| " << n << " | " << fixed(medians.back(), 1) << " | " << fixed(mean(paths), 2) << " | "
+                  << fixed(100.0 * all / options.sweepRuns, 0) << " |\n";
             nLogN.push_back(n * std::log(static_cast<double>(n)));
         }
         if (samples.size() >= 2)

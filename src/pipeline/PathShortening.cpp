@@ -90,8 +90,6 @@ namespace ctopprm
         const auto &space = si->getStateSpace();
         ompl::geometric::PathGeometric result(si);
         result.append(path.getState(0));
-        // The corner's first neighbour: the last chord's far end once a corner is cut.
-        ompl::base::State *previous = si->cloneState(path.getState(0));
         ompl::base::State *a = si->allocState();
         ompl::base::State *b = si->allocState();
         ompl::base::State *freeA = si->allocState();
@@ -99,6 +97,9 @@ namespace ctopprm
         PeriodicCheck stop(ptc, 16);
         for (std::size_t i = 1; i + 1 < n && !stop.fired(); ++i)
         {
+            // The corner's first neighbour is the last state kept: the last
+            // chord's far end once a corner is cut.
+            const ompl::base::State *previous = result.getState(static_cast<unsigned int>(result.getStateCount() - 1));
             const ompl::base::State *corner = path.getState(i);
             const ompl::base::State *next = path.getState(i + 1);
             // A vertex within Delta d of the last one kept splits a corner in
@@ -129,16 +130,12 @@ namespace ctopprm
             {
                 result.append(freeA);
                 result.append(freeB);
-                si->copyState(previous, freeB);
             }
             else
-            {
                 result.append(corner);
-                si->copyState(previous, corner);
-            }
         }
         result.append(path.getState(n - 1));
-        for (auto *state : {previous, a, b, freeA, freeB})
+        for (auto *state : {a, b, freeA, freeB})
             si->freeState(state);
         return stop.fired() ? path : result;
     }
