@@ -59,6 +59,7 @@ add_library(ctopprm
   src/pipeline/Roadmap.cpp
   src/pipeline/PathGraph.cpp
   src/pipeline/PathSampling.cpp
+  src/pipeline/PrefixTree.cpp
   src/pipeline/PathShortening.cpp
   src/pipeline/Deformation.cpp
   src/pipeline/PathFiltering.cpp

@@ -74,12 +74,10 @@ namespace ctopprm
     {
         // The cluster graph has portals: a branch is measured through the
         // bridges between its clusters, not through their centroids.
-        std::vector<ompl::geometric::PathGeometric> raw;
         const auto revisits = settings_.clusterRevisits != 0 ? Revisits::one : Revisits::none;
-        for (const auto &graphPath : findGraphPaths(run_->clusterGraph, settings_.kappaP * run_->shortest->length,
-                                                    settings_.maxRawPaths, revisits, context.ptc))
-            raw.push_back(assemblePath(si_, run_->clusterGraph, graphPath));
-        return raw;
+        return assemblePaths(si_, run_->clusterGraph,
+                             findGraphPaths(run_->clusterGraph, settings_.kappaP * run_->shortest->length,
+                                            settings_.maxRawPaths, revisits, context.ptc));
     }
 
     std::optional<ompl::geometric::PathGeometric> CTopPRM::roadmapPath() const

@@ -11,6 +11,7 @@ add_executable(ctopprm_tests
   pipeline/RoadmapTest.cpp
   pipeline/PathGraphTest.cpp
   pipeline/PathSamplingTest.cpp
+  pipeline/PrefixTreeTest.cpp
   pipeline/PathShorteningTest.cpp
   pipeline/DeformationTest.cpp
   pipeline/PathFilteringTest.cpp

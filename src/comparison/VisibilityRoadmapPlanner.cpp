@@ -31,11 +31,9 @@ namespace ctopprm
     std::vector<ompl::geometric::PathGeometric> VisibilityRoadmapPlanner::findRawPaths(const SolveContext &context)
     {
         const auto search = graph_->toPathGraph();
-        std::vector<ompl::geometric::PathGeometric> raw;
-        for (const auto &p : findGraphPaths(search, std::numeric_limits<double>::infinity(), settings_.maxRawPaths,
-                                            Revisits::none, context.ptc))
-            raw.push_back(assemblePath(si_, search, p));
-        return raw;
+        return assemblePaths(si_, search,
+                             findGraphPaths(search, std::numeric_limits<double>::infinity(), settings_.maxRawPaths,
+                                            Revisits::none, context.ptc));
     }
 
     void VisibilityRoadmapPlanner::getPlannerData(ompl::base::PlannerData &data) const

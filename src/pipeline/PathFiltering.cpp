@@ -1,11 +1,13 @@
 #include "pipeline/PathFiltering.h"
 
 #include "pipeline/Deformation.h"
+#include "pipeline/PathMoves.h"
 #include "pipeline/PathSampling.h"
 #include "pipeline/PathShortening.h"
 
 #include <algorithm>
 #include <limits>
+#include <numeric>
 #include <optional>
 
 namespace ctopprm
@@ -20,8 +22,24 @@ namespace ctopprm
             return shortest;
         }
 
-        using Shortening = ompl::geometric::PathGeometric (*)(const ompl::geometric::PathGeometric &, double,
-                                                              const ompl::base::PlannerTerminationCondition &);
+        /// A shortening of every path of a list, in its order; fewer paths when ptc fired.
+        using Shortening =
+            std::vector<ompl::geometric::PathGeometric> (*)(const std::vector<ompl::geometric::PathGeometric> &, double,
+                                                            const ompl::base::PlannerTerminationCondition &);
+
+        std::vector<ompl::geometric::PathGeometric>
+        tightenEach(const std::vector<ompl::geometric::PathGeometric> &paths, double uvdResolution,
+                    const ompl::base::PlannerTerminationCondition &ptc)
+        {
+            std::vector<ompl::geometric::PathGeometric> result;
+            result.reserve(paths.size());
+            for (std::size_t i = 0; i < paths.size() && !ptc; ++i)
+            {
+                auto tightened = tightenPath(paths[i], uvdResolution, ptc);
+                appendMoved(result, tightened);
+            }
+            return result;
+        }
 
         /// A class is never pruned because the pull stopped short of its
         /// shortest path: the paths beyond the bound are given \p again
@@ -32,9 +50,18 @@ namespace ctopprm
             if (paths.empty())
                 return;
             const double bound = kappaS * shortestLength(paths);
-            for (auto &p : paths)
-                if (!ptc && p.length() > bound)
-                    p = again(p, uvdResolution, ptc);
+            std::vector<std::size_t> beyond;
+            for (std::size_t i = 0; i < paths.size(); ++i)
+                if (paths[i].length() > bound)
+                    beyond.push_back(i);
+            std::vector<ompl::geometric::PathGeometric> beyondPaths;
+            beyondPaths.reserve(beyond.size());
+            for (const auto i : beyond)
+                appendMoved(beyondPaths, paths[i]);
+            auto shortened = again(beyondPaths, uvdResolution, ptc);
+            // An interrupted shortening leaves the rest as they were.
+            for (std::size_t k = 0; k < beyond.size(); ++k)
+                swapStates(paths[beyond[k]], k < shortened.size() ? shortened[k] : beyondPaths[k]);
         }
 
         struct Candidate
@@ -43,6 +70,13 @@ namespace ctopprm
             bool earlier; ///< two earlier classes were told apart by the round that kept them
             bool known;   ///< of a class kept before this round
         };
+
+        /// Takes \p path's states into a new candidate found this round (room reserved).
+        void addCandidate(std::vector<Candidate> &candidates, ompl::geometric::PathGeometric &path)
+        {
+            candidates.push_back({ompl::geometric::PathGeometric(path.getSpaceInformation()), false, false});
+            swapStates(candidates.back().path, path);
+        }
 
         /// A path's states at this many evenly spaced arc-length fractions:
         /// enough to tell which kept paths run beside a candidate.
@@ -79,35 +113,44 @@ namespace ctopprm
 
         /// The candidates shortest first, each kept unless it is deformable
         /// into one kept before it; a kept candidate becomes known when a
-        /// known one is deformable into it. Once ptc fires it stops, with the
-        /// candidates kept so far.
+        /// known one is deformable into it. Returns the indices of those kept,
+        /// shortest first. Once ptc fires it stops, with the candidates kept
+        /// so far.
         ///
         /// A candidate is tried against the kept paths nearest to it first
         /// (by their profiles): most candidates are of a class kept already,
         /// and a check that fails costs chords, so on the poles this made 4
         /// of 5 UVD checks unnecessary (docs/benchmarks.md, "Nearest kept
         /// path first"). The paths kept do not depend on the order.
-        std::vector<Candidate> distinctShortestFirst(std::vector<Candidate> candidates, double uvdResolution,
-                                                     const ompl::base::PlannerTerminationCondition &ptc,
-                                                     PlannerStatistics &statistics)
+        std::vector<std::size_t> distinctShortestFirst(std::vector<Candidate> &candidates, double uvdResolution,
+                                                       const ompl::base::PlannerTerminationCondition &ptc,
+                                                       PlannerStatistics &statistics)
         {
-            std::stable_sort(candidates.begin(), candidates.end(),
-                             [](const auto &x, const auto &y) { return x.path.length() < y.path.length(); });
-            std::vector<Candidate> kept;
+            std::vector<double> lengths;
+            lengths.reserve(candidates.size());
+            for (const auto &c : candidates)
+                lengths.push_back(c.path.length());
+            std::vector<std::size_t> order(candidates.size());
+            std::iota(order.begin(), order.end(), std::size_t{0});
+            std::stable_sort(order.begin(), order.end(),
+                             [&](std::size_t x, std::size_t y) { return lengths[x] < lengths[y]; });
+            std::vector<std::size_t> kept;
             std::vector<ompl::geometric::PathGeometric> keptProfiles;
+            keptProfiles.reserve(candidates.size());
             std::vector<std::pair<double, std::size_t>> nearest;
-            for (auto &candidate : candidates)
+            for (const auto index : order)
             {
+                auto &candidate = candidates[index];
                 auto profile = profileOf(candidate.path);
                 nearest.clear();
                 for (std::size_t k = 0; k < kept.size(); ++k)
-                    if (!(candidate.earlier && kept[k].earlier))
+                    if (!(candidate.earlier && candidates[kept[k]].earlier))
                         nearest.emplace_back(profileDistance(profile, keptProfiles[k]), k);
                 std::sort(nearest.begin(), nearest.end());
                 std::optional<std::size_t> sameClass;
                 for (const auto &[distance, k] : nearest)
                 {
-                    const auto deformable = uvdDeformable(candidate.path, kept[k].path, uvdResolution, ptc);
+                    const auto deformable = uvdDeformable(candidate.path, candidates[kept[k]].path, uvdResolution, ptc);
                     statistics.add(Statistic::uvdChecks, 1);
                     if (!deformable)
                         break;
@@ -120,11 +163,14 @@ namespace ctopprm
                 if (ptc)
                     break;
                 if (sameClass)
-                    kept[*sameClass].known = kept[*sameClass].known || candidate.known;
+                {
+                    auto &same = candidates[kept[*sameClass]];
+                    same.known = same.known || candidate.known;
+                }
                 else
                 {
-                    kept.push_back(std::move(candidate));
-                    keptProfiles.push_back(std::move(profile));
+                    kept.push_back(index);
+                    appendMoved(keptProfiles, profile);
                 }
             }
             return kept;
@@ -136,9 +182,11 @@ namespace ctopprm
         if (paths.empty())
             return;
         const double shortest = shortestLength(paths);
-        paths.erase(
-            std::remove_if(paths.begin(), paths.end(), [&](const auto &p) { return p.length() > kappaS * shortest; }),
-            paths.end());
+        std::size_t kept = 0;
+        for (auto &p : paths)
+            if (p.length() <= kappaS * shortest)
+                swapStates(paths[kept++], p);
+        paths.erase(paths.begin() + static_cast<std::ptrdiff_t>(kept), paths.end());
     }
 
     std::vector<ompl::geometric::PathGeometric> keepDistinct(std::vector<ompl::geometric::PathGeometric> paths,
@@ -147,11 +195,14 @@ namespace ctopprm
                                                              PlannerStatistics &statistics)
     {
         std::vector<Candidate> candidates;
+        candidates.reserve(paths.size());
         for (auto &p : paths)
-            candidates.push_back({std::move(p), false, false});
+            addCandidate(candidates, p);
+        const auto keptIndices = distinctShortestFirst(candidates, uvdResolution, ptc, statistics);
         std::vector<ompl::geometric::PathGeometric> kept;
-        for (auto &k : distinctShortestFirst(std::move(candidates), uvdResolution, ptc, statistics))
-            kept.push_back(std::move(k.path));
+        kept.reserve(keptIndices.size());
+        for (const auto k : keptIndices)
+            appendMoved(kept, candidates[k].path);
         return kept;
     }
 
@@ -162,20 +213,22 @@ namespace ctopprm
                  const std::function<void(const ompl::geometric::PathGeometric &)> &onNewClass)
     {
         std::vector<Candidate> candidates;
+        candidates.reserve(kept.size() + found.size());
         for (const auto &p : kept)
             candidates.push_back({p, true, true});
         for (auto &p : found)
-            candidates.push_back({std::move(p), false, false});
-        auto merged = distinctShortestFirst(std::move(candidates), settings.uvdResolution, ptc, statistics);
+            addCandidate(candidates, p);
+        const auto merged = distinctShortestFirst(candidates, settings.uvdResolution, ptc, statistics);
         // Unfinished, the round adds nothing.
         if (ptc)
             return kept;
         std::vector<ompl::geometric::PathGeometric> result;
-        for (auto &m : merged)
+        result.reserve(merged.size());
+        for (const auto m : merged)
         {
-            if (!m.known && onNewClass)
-                onNewClass(m.path);
-            result.push_back(std::move(m.path));
+            if (!candidates[m].known && onNewClass)
+                onNewClass(candidates[m].path);
+            appendMoved(result, candidates[m].path);
         }
         // Kept shortest first already.
         pruneLong(result, settings.kappaS);
@@ -213,15 +266,11 @@ namespace ctopprm
             // windows-1s-3-1s with its own kappa_s this keeps the third class
             // in 98 runs of 100 instead of 66 (docs/benchmarks.md, "Cut
             // corners").
-            const Shortening shorten = round > 1 ? tightenPath : pullForward;
-            const Shortening again = round > 1 ? tightenPath : cutCorners;
-            std::vector<ompl::geometric::PathGeometric> shortened;
-            for (const auto &p : *input)
-            {
-                if (ptc)
-                    return stoppedEarly();
-                shortened.push_back(shorten(p, settings.uvdResolution, ptc));
-            }
+            const Shortening shorten = round > 1 ? tightenEach : pullEach;
+            const Shortening again = round > 1 ? tightenEach : cutCornersEach;
+            auto shortened = shorten(*input, settings.uvdResolution, ptc);
+            if (ptc)
+                return stoppedEarly();
             const double bound = round > 1 ? settings.kappaS : firstPruneSlack * settings.kappaS;
             shortenTheLongAgain(shortened, bound, again, settings.uvdResolution, ptc);
             observe(PathStage::shortened, round, shortened);

@@ -1,5 +1,6 @@
 #include "pipeline/PathGraph.h"
 
+#include "pipeline/PathMoves.h"
 #include "pipeline/PeriodicCheck.h"
 
 #include <algorithm>
@@ -185,6 +186,20 @@ namespace ctopprm
             // The pieces meet at a vertex: keep one copy of it.
             for (unsigned int s = result.getStateCount() == 0 ? 0 : 1; s < piece.getStateCount(); ++s)
                 result.append(piece.getState(s));
+        }
+        return result;
+    }
+
+    std::vector<ompl::geometric::PathGeometric> assemblePaths(const ompl::base::SpaceInformationPtr &si,
+                                                              const PathGraph &graph,
+                                                              const std::vector<GraphPath> &graphPaths)
+    {
+        std::vector<ompl::geometric::PathGeometric> result;
+        result.reserve(graphPaths.size());
+        for (const auto &p : graphPaths)
+        {
+            auto path = assemblePath(si, graph, p);
+            appendMoved(result, path);
         }
         return result;
     }

@@ -80,4 +80,9 @@ namespace ctopprm
     /// The state-space path of \p graphPath: its edges' paths joined end to end.
     ompl::geometric::PathGeometric assemblePath(const ompl::base::SpaceInformationPtr &si, const PathGraph &graph,
                                                 const GraphPath &graphPath);
+
+    /// assemblePath() of each of \p graphPaths, in their order.
+    std::vector<ompl::geometric::PathGeometric> assemblePaths(const ompl::base::SpaceInformationPtr &si,
+                                                              const PathGraph &graph,
+                                                              const std::vector<GraphPath> &graphPaths);
 } // namespace ctopprm

@@ -44,6 +44,8 @@ namespace ctopprm
         std::size_t size() const { return first_.empty() ? 0 : first_.back() + 1; }
         /// Writes point \p k (< size()) into \p out.
         void state(std::size_t k, ompl::base::State *out) const;
+        /// The index among the points of the path's vertex \p vertex.
+        std::size_t vertexPoint(std::size_t vertex) const { return first_[vertex]; }
 
     private:
         const ompl::geometric::PathGeometric &path_;

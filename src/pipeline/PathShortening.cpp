@@ -1,21 +1,52 @@
 #include "pipeline/PathShortening.h"
 
 #include "pipeline/CheckCounts.h"
+#include "pipeline/PathMoves.h"
 #include "pipeline/PathSampling.h"
 #include "pipeline/PeriodicCheck.h"
+#include "pipeline/PrefixTree.h"
 
 #include <algorithm>
+#include <optional>
+#include <vector>
 
 namespace ctopprm
 {
     namespace
     {
+        /// What a pull did at each anchor: a path whose dense points begin
+        /// as this path's do gets the same anchors as long as the point that
+        /// ended an anchor's reach is one of those common points.
+        struct PullTrace
+        {
+            struct Anchor
+            {
+                std::size_t dense;        ///< the anchor's dense point
+                std::size_t blocked;      ///< the first point past its reach (the count of points at the end)
+                std::size_t resultStates; ///< the result's states once the reach's end was added
+            };
+            std::vector<Anchor> anchors;
+            bool finished{false};
+        };
+
+        /// An earlier path's pull, and how many leading states its path has
+        /// in common with the one pulled now.
+        struct EarlierPull
+        {
+            const PullTrace &trace;
+            const ompl::geometric::PathGeometric &result;
+            std::size_t commonStates;
+        };
+
         /// One greedy pass from the path's first state to its last. A point
         /// becomes an anchor only as the end of a motion that passed
         /// checkMotion, which checks the end state too, so the dense points
-        /// need no validity check of their own.
+        /// need no validity check of their own. With \p earlier, the anchors
+        /// it shares are copied, not checked again; \p trace, when given,
+        /// receives this pass's anchors (only a finished pass's are of use).
         ompl::geometric::PathGeometric pull(const ompl::geometric::PathGeometric &path, double uvdResolution,
-                                            const ompl::base::PlannerTerminationCondition &ptc)
+                                            const ompl::base::PlannerTerminationCondition &ptc,
+                                            const std::optional<EarlierPull> &earlier, PullTrace *trace)
         {
             const auto &si = path.getSpaceInformation();
             const DensePoints dense(path, uvdResolution);
@@ -26,14 +57,38 @@ namespace ctopprm
             ompl::base::State *anchorState = si->allocState();
             ompl::base::State *next = si->allocState();
             std::size_t anchor = 0;
-            dense.state(0, anchorState);
-            result.append(anchorState);
+            // The dense points up to this one are free motions from the anchor.
+            std::size_t knownFree = 0;
+            std::size_t replayedStates = 1;
+            if (earlier && earlier->commonStates > 0)
+            {
+                const std::size_t common = dense.vertexPoint(earlier->commonStates - 1);
+                for (const auto &a : earlier->trace.anchors)
+                {
+                    if (a.blocked > common)
+                    {
+                        // This anchor's reach went past the common points,
+                        // all of them free from it.
+                        anchor = a.dense;
+                        knownFree = common;
+                        break;
+                    }
+                    anchor = a.blocked - 1;
+                    replayedStates = a.resultStates;
+                    if (trace)
+                        trace->anchors.push_back(a);
+                }
+            }
+            for (std::size_t k = 0; k < replayedStates; ++k)
+                result.append(earlier ? earlier->result.getState(static_cast<unsigned int>(k)) : path.getState(0));
+            dense.state(anchor, anchorState);
             // A motion check can be as cheap as the question to ptc.
             PeriodicCheck stop(ptc, 16);
             bool complete = true;
             while (complete && anchor + 1 < m)
             {
-                std::size_t reach = anchor;
+                std::size_t reach = std::max(anchor, knownFree);
+                knownFree = 0;
                 while (reach + 1 < m && !stop.fired())
                 {
                     dense.state(reach + 1, next);
@@ -54,13 +109,152 @@ namespace ctopprm
                     dense.state(reach, next);
                     if (si->distance(anchorState, next) > 0)
                         result.append(next);
+                    if (trace)
+                        trace->anchors.push_back({anchor, reach + 1, result.getStateCount()});
                     std::swap(anchorState, next);
                     anchor = reach;
                 }
             }
             si->freeState(anchorState);
             si->freeState(next);
-            return complete ? result : path;
+            if (trace)
+                trace->finished = complete;
+            // One named result, so that it is not copied on return.
+            if (!complete)
+                result = path;
+            return result;
+        }
+
+        ompl::geometric::PathGeometric pull(const ompl::geometric::PathGeometric &path, double uvdResolution,
+                                            const ompl::base::PlannerTerminationCondition &ptc)
+        {
+            return pull(path, uvdResolution, ptc, std::nullopt, nullptr);
+        }
+
+        /// The result's states after each corner: a path that begins with
+        /// this one's first c states gets the same cuts at corners 1..c-2
+        /// (a corner's cut reads the state kept before it, the corner and the
+        /// next state).
+        struct CutTrace
+        {
+            std::vector<std::size_t> resultStates; ///< after the start and after each corner
+            bool finished{false};
+        };
+
+        struct EarlierCut
+        {
+            const CutTrace &trace;
+            const ompl::geometric::PathGeometric &result;
+            std::size_t commonStates;
+        };
+
+        ompl::geometric::PathGeometric cut(const ompl::geometric::PathGeometric &path, double uvdResolution,
+                                           const ompl::base::PlannerTerminationCondition &ptc,
+                                           const std::optional<EarlierCut> &earlier, CutTrace &trace)
+        {
+            const auto &si = path.getSpaceInformation();
+            const std::size_t n = path.getStateCount();
+            if (n < 3)
+                return path;
+            const auto &space = si->getStateSpace();
+            ompl::geometric::PathGeometric result(si);
+            // Corners 1..first-1 are the earlier path's.
+            std::size_t first = 1;
+            if (earlier && earlier->commonStates >= 3)
+                first = std::min(earlier->commonStates - 1, n - 1);
+            trace.resultStates.push_back(1);
+            if (first > 1)
+            {
+                const auto &copied = earlier->trace.resultStates;
+                for (std::size_t k = 0; k < copied[first - 1]; ++k)
+                    result.append(earlier->result.getState(static_cast<unsigned int>(k)));
+                trace.resultStates.insert(trace.resultStates.end(), copied.begin() + 1,
+                                          copied.begin() + static_cast<std::ptrdiff_t>(first));
+            }
+            else
+                result.append(path.getState(0));
+            ompl::base::State *a = si->allocState();
+            ompl::base::State *b = si->allocState();
+            ompl::base::State *freeA = si->allocState();
+            ompl::base::State *freeB = si->allocState();
+            PeriodicCheck stop(ptc, 16);
+            for (std::size_t i = first; i + 1 < n && !stop.fired(); ++i)
+            {
+                // The corner's first neighbour is the last state kept: the last
+                // chord's far end once a corner is cut.
+                const ompl::base::State *previous =
+                    result.getState(static_cast<unsigned int>(result.getStateCount() - 1));
+                const ompl::base::State *corner = path.getState(i);
+                const ompl::base::State *next = path.getState(i + 1);
+                trace.resultStates.push_back(result.getStateCount());
+                // A vertex within Delta d of the last one kept splits a corner in
+                // two, each with a segment too short to cut along: it is dropped
+                // when the motion past it is free (a triangle narrower than
+                // Delta d, which the sweeps ignore anyway).
+                if (si->distance(previous, corner) < uvdResolution && countedCheckMotion(*si, previous, next))
+                    continue;
+                const double longer = std::max(si->distance(previous, corner), si->distance(corner, next));
+                const double step = longer > uvdResolution ? uvdResolution / longer : 1.0;
+                // The chord's ends stop at the segments' midpoints: a corner cut
+                // further would leave the next one a segment too short to cut
+                // along (removing a corner outright is the pull's work).
+                double cut = 0;
+                while (cut + step <= 0.5 && !stop.fired())
+                {
+                    space->interpolate(corner, previous, cut + step, a);
+                    space->interpolate(corner, next, cut + step, b);
+                    if (!countedCheckMotion(*si, a, b))
+                        break;
+                    std::swap(a, freeA);
+                    std::swap(b, freeB);
+                    cut += step;
+                }
+                // The cut's own ends were never motion checks: a discrete
+                // validator checks other points of a piece of a checked motion.
+                if (cut > 0 && countedCheckMotion(*si, previous, freeA) && countedCheckMotion(*si, freeB, next))
+                {
+                    result.append(freeA);
+                    result.append(freeB);
+                }
+                else
+                    result.append(corner);
+                trace.resultStates.back() = result.getStateCount();
+            }
+            result.append(path.getState(n - 1));
+            for (auto *state : {a, b, freeA, freeB})
+                si->freeState(state);
+            trace.finished = !stop.fired();
+            if (!trace.finished)
+                result = path;
+            return result;
+        }
+
+        /// Runs \p pass over each path, from where the earlier path it shares
+        /// the longest prefix with left off; stops when ptc fires.
+        template <typename Trace, typename Earlier, typename Pass>
+        std::vector<ompl::geometric::PathGeometric>
+        eachSharingPrefixes(const std::vector<ompl::geometric::PathGeometric> &paths,
+                            const ompl::base::PlannerTerminationCondition &ptc, Pass &&pass)
+        {
+            PrefixTree tree;
+            std::vector<ompl::geometric::PathGeometric> results;
+            std::vector<std::optional<Trace>> traces;
+            results.reserve(paths.size());
+            traces.reserve(paths.size());
+            for (std::size_t i = 0; i < paths.size() && !ptc; ++i)
+            {
+                const auto match = tree.add(paths[i], i);
+                std::optional<Earlier> earlier;
+                if (match && traces[match->path])
+                    earlier.emplace(Earlier{*traces[match->path], results[match->path], match->states});
+                Trace trace;
+                auto result = pass(paths[i], earlier, trace);
+                appendMoved(results, result);
+                traces.emplace_back();
+                if (trace.finished)
+                    traces.back() = std::move(trace);
+            }
+            return results;
         }
     } // namespace
 
@@ -74,70 +268,31 @@ namespace ctopprm
         return pull(shortened, uvdResolution, ptc);
     }
 
-    ompl::geometric::PathGeometric pullForward(const ompl::geometric::PathGeometric &path, double uvdResolution,
-                                               const ompl::base::PlannerTerminationCondition &ptc)
+    std::vector<ompl::geometric::PathGeometric> pullEach(const std::vector<ompl::geometric::PathGeometric> &paths,
+                                                         double uvdResolution,
+                                                         const ompl::base::PlannerTerminationCondition &ptc)
     {
-        return pull(path, uvdResolution, ptc);
+        return eachSharingPrefixes<PullTrace, EarlierPull>(
+            paths, ptc, [&](const auto &path, const auto &earlier, PullTrace &trace) {
+                return pull(path, uvdResolution, ptc, earlier, &trace);
+            });
     }
 
     ompl::geometric::PathGeometric cutCorners(const ompl::geometric::PathGeometric &path, double uvdResolution,
                                               const ompl::base::PlannerTerminationCondition &ptc)
     {
-        const auto &si = path.getSpaceInformation();
-        const std::size_t n = path.getStateCount();
-        if (n < 3)
-            return path;
-        const auto &space = si->getStateSpace();
-        ompl::geometric::PathGeometric result(si);
-        result.append(path.getState(0));
-        ompl::base::State *a = si->allocState();
-        ompl::base::State *b = si->allocState();
-        ompl::base::State *freeA = si->allocState();
-        ompl::base::State *freeB = si->allocState();
-        PeriodicCheck stop(ptc, 16);
-        for (std::size_t i = 1; i + 1 < n && !stop.fired(); ++i)
-        {
-            // The corner's first neighbour is the last state kept: the last
-            // chord's far end once a corner is cut.
-            const ompl::base::State *previous = result.getState(static_cast<unsigned int>(result.getStateCount() - 1));
-            const ompl::base::State *corner = path.getState(i);
-            const ompl::base::State *next = path.getState(i + 1);
-            // A vertex within Delta d of the last one kept splits a corner in
-            // two, each with a segment too short to cut along: it is dropped
-            // when the motion past it is free (a triangle narrower than
-            // Delta d, which the sweeps ignore anyway).
-            if (si->distance(previous, corner) < uvdResolution && countedCheckMotion(*si, previous, next))
-                continue;
-            const double longer = std::max(si->distance(previous, corner), si->distance(corner, next));
-            const double step = longer > uvdResolution ? uvdResolution / longer : 1.0;
-            // The chord's ends stop at the segments' midpoints: a corner cut
-            // further would leave the next one a segment too short to cut
-            // along (removing a corner outright is the pull's work).
-            double cut = 0;
-            while (cut + step <= 0.5 && !stop.fired())
-            {
-                space->interpolate(corner, previous, cut + step, a);
-                space->interpolate(corner, next, cut + step, b);
-                if (!countedCheckMotion(*si, a, b))
-                    break;
-                std::swap(a, freeA);
-                std::swap(b, freeB);
-                cut += step;
-            }
-            // The cut's own ends were never motion checks: a discrete
-            // validator checks other points of a piece of a checked motion.
-            if (cut > 0 && countedCheckMotion(*si, previous, freeA) && countedCheckMotion(*si, freeB, next))
-            {
-                result.append(freeA);
-                result.append(freeB);
-            }
-            else
-                result.append(corner);
-        }
-        result.append(path.getState(n - 1));
-        for (auto *state : {a, b, freeA, freeB})
-            si->freeState(state);
-        return stop.fired() ? path : result;
+        CutTrace unused;
+        return cut(path, uvdResolution, ptc, std::nullopt, unused);
+    }
+
+    std::vector<ompl::geometric::PathGeometric> cutCornersEach(const std::vector<ompl::geometric::PathGeometric> &paths,
+                                                               double uvdResolution,
+                                                               const ompl::base::PlannerTerminationCondition &ptc)
+    {
+        return eachSharingPrefixes<CutTrace, EarlierCut>(paths, ptc,
+                                                         [&](const auto &path, const auto &earlier, CutTrace &trace) {
+                                                             return cut(path, uvdResolution, ptc, earlier, trace);
+                                                         });
     }
 
     ompl::geometric::PathGeometric tightenPath(const ompl::geometric::PathGeometric &path, double uvdResolution,

@@ -3,6 +3,8 @@
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/geometric/PathGeometric.h>
 
+#include <vector>
+
 namespace ctopprm
 {
     /// Shortens a path while keeping it in its class: a backward then a
@@ -20,10 +22,15 @@ namespace ctopprm
     ompl::geometric::PathGeometric shortenPath(const ompl::geometric::PathGeometric &path, double uvdResolution,
                                                const ompl::base::PlannerTerminationCondition &ptc);
 
-    /// The forward pass of shortenPath() alone: half its checks, for paths
-    /// that are shortened again later.
-    ompl::geometric::PathGeometric pullForward(const ompl::geometric::PathGeometric &path, double uvdResolution,
-                                               const ompl::base::PlannerTerminationCondition &ptc);
+    /// The forward pass of shortenPath() alone on each path (half the
+    /// checks, for paths that are shortened again later), the results in the
+    /// paths' order. A path that begins with some states of an earlier one
+    /// gets the anchors the two share without checking them again: the
+    /// result is the one the pass alone gives. Stops when \p ptc fires, with
+    /// the results of the paths before.
+    std::vector<ompl::geometric::PathGeometric> pullEach(const std::vector<ompl::geometric::PathGeometric> &paths,
+                                                         double uvdResolution,
+                                                         const ompl::base::PlannerTerminationCondition &ptc);
 
     /// Cuts each interior corner of \p path as deep as a free sweep allows:
     /// the chord joining the points at fraction s of the corner's two
@@ -44,6 +51,12 @@ namespace ctopprm
     /// it returns \p path.
     ompl::geometric::PathGeometric cutCorners(const ompl::geometric::PathGeometric &path, double uvdResolution,
                                               const ompl::base::PlannerTerminationCondition &ptc);
+
+    /// cutCorners() on each path, sharing the cuts of common prefixes as
+    /// pullEach() shares anchors.
+    std::vector<ompl::geometric::PathGeometric> cutCornersEach(const std::vector<ompl::geometric::PathGeometric> &paths,
+                                                               double uvdResolution,
+                                                               const ompl::base::PlannerTerminationCondition &ptc);
 
     /// cutCorners(), shortenPath(), cutCorners(): a path no longer than \p
     /// path, closer to the shortest of its class than shortenPath() alone

@@ -1,11 +1,15 @@
 #include "pipeline/PathShortening.h"
 
 #include "TestWorlds.h"
+#include "pipeline/CheckCounts.h"
 #include "pipeline/Deformation.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <functional>
+#include <vector>
 
 using namespace ctopprm;
 
@@ -144,4 +148,88 @@ TEST(PathShortening, CutsNothingWhenStopped)
     const auto cut = cutCorners(corner, 0.1, ompl::base::PlannerTerminationCondition([] { return true; }));
     EXPECT_EQ(cut.getStateCount(), 3u);
     EXPECT_DOUBLE_EQ(cut.length(), corner.length());
+}
+
+namespace
+{
+    /// Four paths round two boxes, in pairs with a common prefix, as the raw
+    /// paths of a cluster graph are: the first two share their first three
+    /// states, the last two their first two and a different start from the
+    /// first pair's.
+    std::vector<ompl::geometric::PathGeometric> pathsWithCommonPrefixes(const ompl::base::SpaceInformationPtr &si)
+    {
+        return {test::polyline(si, {{0.2, 2}, {0.5, 3.8}, {2.5, 3.8}, {4.5, 3.8}, {4.8, 2}}),
+                test::polyline(si, {{0.2, 2}, {0.5, 3.8}, {2.5, 3.8}, {3.8, 3.5}, {4.8, 2}}),
+                test::polyline(si, {{0.2, 1.9}, {0.5, 0.2}, {2.5, 0.2}, {4.5, 0.2}, {4.8, 2}}),
+                test::polyline(si, {{0.2, 1.9}, {0.5, 0.2}, {3.6, 0.7}, {4.8, 2}})};
+    }
+
+    void expectSamePaths(const ompl::geometric::PathGeometric &a, const ompl::geometric::PathGeometric &b)
+    {
+        ASSERT_EQ(a.getStateCount(), b.getStateCount());
+        for (unsigned int i = 0; i < a.getStateCount(); ++i)
+            EXPECT_EQ(test::xy(a.getState(i)), test::xy(b.getState(i))) << "state " << i;
+    }
+
+    std::uint64_t motionsOf(const std::function<void()> &work)
+    {
+        const auto before = threadCheckCounts().motions;
+        work();
+        return threadCheckCounts().motions - before;
+    }
+} // namespace
+
+TEST(PathShortening, PullsEachPathAsAloneWithFewerChecksOnCommonPrefixes)
+{
+    const auto si = test::planarWorld(5, 4, {{1.5, 2.6, 3.5, 3.2}, {1.5, 0.8, 3.5, 1.4}}, 0.001);
+    const auto paths = pathsWithCommonPrefixes(si);
+    for (const auto &p : paths)
+        ASSERT_TRUE(p.check());
+    std::vector<ompl::geometric::PathGeometric> alone;
+    const auto aloneChecks = motionsOf([&] {
+        for (const auto &p : paths)
+            alone.push_back(pullEach({p}, 0.05, never).front());
+    });
+    std::vector<ompl::geometric::PathGeometric> together;
+    const auto togetherChecks = motionsOf([&] { together = pullEach(paths, 0.05, never); });
+    ASSERT_EQ(together.size(), paths.size());
+    for (std::size_t i = 0; i < paths.size(); ++i)
+    {
+        SCOPED_TRACE(i);
+        expectSamePaths(together[i], alone[i]);
+        EXPECT_TRUE(together[i].check());
+        EXPECT_LT(together[i].length(), paths[i].length());
+    }
+    EXPECT_LT(togetherChecks, aloneChecks);
+}
+
+TEST(PathShortening, CutsEachPathAsAloneWithFewerChecksOnCommonPrefixes)
+{
+    const auto si = test::planarWorld(5, 4, {{1.5, 2.6, 3.5, 3.2}, {1.5, 0.8, 3.5, 1.4}}, 0.001);
+    const auto paths = pathsWithCommonPrefixes(si);
+    for (const auto &p : paths)
+        ASSERT_TRUE(p.check());
+    std::vector<ompl::geometric::PathGeometric> alone;
+    const auto aloneChecks = motionsOf([&] {
+        for (const auto &p : paths)
+            alone.push_back(cutCorners(p, 0.05, never));
+    });
+    std::vector<ompl::geometric::PathGeometric> together;
+    const auto togetherChecks = motionsOf([&] { together = cutCornersEach(paths, 0.05, never); });
+    ASSERT_EQ(together.size(), paths.size());
+    for (std::size_t i = 0; i < paths.size(); ++i)
+    {
+        SCOPED_TRACE(i);
+        expectSamePaths(together[i], alone[i]);
+        EXPECT_TRUE(together[i].check());
+    }
+    EXPECT_LT(togetherChecks, aloneChecks);
+}
+
+TEST(PathShortening, PullsNoMorePathsOnceStopped)
+{
+    const auto si = test::planarWorld(5, 4, {{1.5, 2.6, 3.5, 3.2}, {1.5, 0.8, 3.5, 1.4}});
+    const auto stopped = ompl::base::PlannerTerminationCondition([] { return true; });
+    EXPECT_TRUE(pullEach(pathsWithCommonPrefixes(si), 0.05, stopped).empty());
+    EXPECT_TRUE(cutCornersEach(pathsWithCommonPrefixes(si), 0.05, stopped).empty());
 }
