@@ -48,12 +48,15 @@ namespace ctopprm
         }
     }
 
+    std::size_t DensePoints::vertexAt(std::size_t k) const
+    {
+        return static_cast<std::size_t>(std::upper_bound(first_.begin(), first_.end(), k) - first_.begin()) - 1;
+    }
+
     void DensePoints::state(std::size_t k, ompl::base::State *out) const
     {
         const auto &si = path_.getSpaceInformation();
-        // The last vertex at or before k.
-        const auto vertex =
-            static_cast<std::size_t>(std::upper_bound(first_.begin(), first_.end(), k) - first_.begin()) - 1;
+        const auto vertex = vertexAt(k);
         if (first_[vertex] == k)
         {
             si->copyState(out, path_.getState(static_cast<unsigned int>(vertex)));

@@ -46,6 +46,8 @@ namespace ctopprm
         void state(std::size_t k, ompl::base::State *out) const;
         /// The index among the points of the path's vertex \p vertex.
         std::size_t vertexPoint(std::size_t vertex) const { return first_[vertex]; }
+        /// The last vertex of the path at or before point \p k.
+        std::size_t vertexAt(std::size_t k) const;
 
     private:
         const ompl::geometric::PathGeometric &path_;

@@ -7,6 +7,7 @@
 #include "pipeline/PrefixTree.h"
 
 #include <algorithm>
+#include <map>
 #include <optional>
 #include <vector>
 
@@ -38,15 +39,61 @@ namespace ctopprm
             std::size_t commonStates;
         };
 
+        /// An anchor's place on the paths' common suffixes: the suffix-tree
+        /// node of its segment's first vertex, and its offset among that
+        /// segment's dense points. From an anchor a pull reads only the path
+        /// after it, so two pulls with an anchor at one place go on alike.
+        using SuffixPlace = std::pair<std::size_t, std::size_t>;
+
+        /// Where a finished pull had an anchor: its path and the anchor's entry in its trace.
+        struct AnchorEntry
+        {
+            std::size_t path;
+            std::size_t entry;
+        };
+
+        /// The earlier pulls' anchors by their places, for a pull of a path
+        /// whose states have the suffix-tree nodes \p nodes.
+        struct EarlierAnchors
+        {
+            const std::vector<std::size_t> &nodes;
+            const std::map<SuffixPlace, AnchorEntry> &places;
+            const std::vector<std::optional<PullTrace>> &traces;
+            const std::vector<ompl::geometric::PathGeometric> &results;
+        };
+
+        /// Appends to \p result and \p trace what the earlier pull did from
+        /// its anchor \p from on, for this pull's anchor at dense point \p anchor.
+        void continueAsEarlier(const EarlierAnchors &earlier, const AnchorEntry &from, std::size_t anchor,
+                               ompl::geometric::PathGeometric &result, PullTrace *trace)
+        {
+            const auto &anchors = earlier.traces[from.path]->anchors;
+            const auto &done = earlier.results[from.path];
+            const std::size_t kept = from.entry == 0 ? 1 : anchors[from.entry - 1].resultStates;
+            const std::size_t have = result.getStateCount();
+            for (std::size_t k = kept; k < done.getStateCount(); ++k)
+                result.append(done.getState(static_cast<unsigned int>(k)));
+            if (trace == nullptr)
+                return;
+            // Both paths end with the same dense points: indices shift by
+            // where the anchor is on each.
+            for (std::size_t e = from.entry; e < anchors.size(); ++e)
+                trace->anchors.push_back({anchors[e].dense - anchors[from.entry].dense + anchor,
+                                          anchors[e].blocked - anchors[from.entry].dense + anchor,
+                                          anchors[e].resultStates - kept + have});
+        }
+
         /// One greedy pass from the path's first state to its last. A point
         /// becomes an anchor only as the end of a motion that passed
         /// checkMotion, which checks the end state too, so the dense points
         /// need no validity check of their own. With \p earlier, the anchors
-        /// it shares are copied, not checked again; \p trace, when given,
-        /// receives this pass's anchors (only a finished pass's are of use).
+        /// it shares are copied, not checked again; with \p later, an anchor
+        /// at the place of an earlier pull's goes on as that pull did; \p
+        /// trace, when given, receives this pass's anchors.
         ompl::geometric::PathGeometric pull(const ompl::geometric::PathGeometric &path, double uvdResolution,
                                             const ompl::base::PlannerTerminationCondition &ptc,
-                                            const std::optional<EarlierPull> &earlier, PullTrace *trace)
+                                            const std::optional<EarlierPull> &earlier, PullTrace *trace,
+                                            const EarlierAnchors *later = nullptr)
         {
             const auto &si = path.getSpaceInformation();
             const DensePoints dense(path, uvdResolution);
@@ -85,8 +132,20 @@ namespace ctopprm
             // A motion check can be as cheap as the question to ptc.
             PeriodicCheck stop(ptc, 16);
             bool complete = true;
+            std::size_t vertex = 0;
             while (complete && anchor + 1 < m)
             {
+                if (later)
+                {
+                    while (dense.vertexPoint(vertex + 1) <= anchor)
+                        ++vertex;
+                    const auto found = later->places.find({later->nodes[vertex], anchor - dense.vertexPoint(vertex)});
+                    if (found != later->places.end())
+                    {
+                        continueAsEarlier(*later, found->second, anchor, result, trace);
+                        break;
+                    }
+                }
                 std::size_t reach = std::max(anchor, knownFree);
                 knownFree = 0;
                 while (reach + 1 < m && !stop.fired())
@@ -272,10 +331,39 @@ namespace ctopprm
                                                          double uvdResolution,
                                                          const ompl::base::PlannerTerminationCondition &ptc)
     {
-        return eachSharingPrefixes<PullTrace, EarlierPull>(
-            paths, ptc, [&](const auto &path, const auto &earlier, PullTrace &trace) {
-                return pull(path, uvdResolution, ptc, earlier, &trace);
-            });
+        PrefixTree prefixes;
+        PrefixTree suffixes;
+        std::map<SuffixPlace, AnchorEntry> places;
+        std::vector<ompl::geometric::PathGeometric> results;
+        std::vector<std::optional<PullTrace>> traces;
+        results.reserve(paths.size());
+        traces.reserve(paths.size());
+        for (std::size_t i = 0; i < paths.size() && !ptc; ++i)
+        {
+            const auto &path = paths[i];
+            const auto match = prefixes.add(path, i);
+            std::optional<EarlierPull> earlier;
+            if (match && traces[match->path])
+                earlier.emplace(EarlierPull{*traces[match->path], results[match->path], match->states});
+            const auto nodes = suffixes.addSuffixes(path, i);
+            const EarlierAnchors later{nodes, places, traces, results};
+            PullTrace trace;
+            auto result = pull(path, uvdResolution, ptc, earlier, &trace, &later);
+            appendMoved(results, result);
+            traces.emplace_back();
+            if (!trace.finished)
+                continue;
+            // The first pull to set an anchor at a place keeps it.
+            const DensePoints dense(path, uvdResolution);
+            for (std::size_t e = 0; e < trace.anchors.size(); ++e)
+            {
+                const std::size_t at = trace.anchors[e].dense;
+                const std::size_t vertex = dense.vertexAt(at);
+                places.emplace(SuffixPlace{nodes[vertex], at - dense.vertexPoint(vertex)}, AnchorEntry{i, e});
+            }
+            traces.back() = std::move(trace);
+        }
+        return results;
     }
 
     ompl::geometric::PathGeometric cutCorners(const ompl::geometric::PathGeometric &path, double uvdResolution,

@@ -32,6 +32,12 @@ namespace ctopprm
         /// when none starts at its first state.
         std::optional<Match> add(const ompl::geometric::PathGeometric &path, std::size_t id);
 
+        /// Adds \p path walked from its last state to its first (a tree of
+        /// suffixes, kept apart from one of prefixes); returns the node of
+        /// each state: the node of state i stands for states i..n-1, the same
+        /// node on every path added that ends with those states.
+        std::vector<std::size_t> addSuffixes(const ompl::geometric::PathGeometric &path, std::size_t id);
+
     private:
         static constexpr std::size_t none = static_cast<std::size_t>(-1);
 
@@ -42,6 +48,14 @@ namespace ctopprm
             std::size_t firstChild{none};
             std::size_t nextSibling{none};
         };
+
+        /// Walks \p count states, the k-th being \p stateAt(k), down from the
+        /// roots, adding the nodes missing for path \p id; returns how many
+        /// states were there already, and the node of each state in \p nodes
+        /// when given.
+        template <typename StateAt>
+        std::size_t insert(std::size_t count, StateAt &&stateAt, const ompl::base::SpaceInformation &si, std::size_t id,
+                           std::size_t &deepest, std::vector<std::size_t> *nodes);
 
         /// The child of \p parent (a root when none) holding \p state, or none.
         std::size_t find(std::size_t parent, const ompl::base::State *state,

@@ -233,3 +233,37 @@ TEST(PathShortening, PullsNoMorePathsOnceStopped)
     EXPECT_TRUE(pullEach(pathsWithCommonPrefixes(si), 0.05, stopped).empty());
     EXPECT_TRUE(cutCornersEach(pathsWithCommonPrefixes(si), 0.05, stopped).empty());
 }
+
+//  y
+//  4 +----------------------+
+//    |    ____X______       |    two ways to the wall's top that share the
+//  3 |  //    +--+   \      |    rest: the pull from S of either anchors at
+//    | ||     |  |    \     |    the same point past X, and the second goes
+//  1 S-'      |  |     '--G |    on as the first did
+//  0 +--------+--+----------+ x
+//    0        1 1.4         5
+TEST(PathShortening, PullGoesOnAsAnEarlierOneFromAnAnchorOnACommonSuffix)
+{
+    const auto si = test::planarWorld(5, 4, {{1.0, 0.0, 1.4, 3.0}}, 0.001);
+    const std::vector<ompl::geometric::PathGeometric> paths{
+        test::polyline(si, {{0.2, 1}, {0.3, 2.0}, {0.5, 3.5}, {1.2, 3.5}, {2.0, 3.5}, {4.0, 2.0}, {4.8, 1}}),
+        test::polyline(si, {{0.2, 1}, {0.1, 2.5}, {0.5, 3.5}, {1.2, 3.5}, {2.0, 3.5}, {4.0, 2.0}, {4.8, 1}})};
+    for (const auto &p : paths)
+        ASSERT_TRUE(p.check());
+    std::vector<ompl::geometric::PathGeometric> alone;
+    const auto aloneChecks = motionsOf([&] {
+        for (const auto &p : paths)
+            alone.push_back(pullEach({p}, 0.05, never).front());
+    });
+    std::vector<ompl::geometric::PathGeometric> together;
+    const auto togetherChecks = motionsOf([&] { together = pullEach(paths, 0.05, never); });
+    ASSERT_EQ(together.size(), 2u);
+    for (std::size_t i = 0; i < paths.size(); ++i)
+    {
+        SCOPED_TRACE(i);
+        expectSamePaths(together[i], alone[i]);
+        EXPECT_TRUE(together[i].check());
+    }
+    // The second pull checks only up to its first anchor.
+    EXPECT_LT(togetherChecks, aloneChecks * 3 / 4);
+}
