@@ -77,11 +77,17 @@ namespace ctopprm
                 ompl::base::State *between = si.allocState();
                 bool interrupted = false;
                 bool blocked = false;
-                forEachCoarseToFine(pieces + 1, [&](std::size_t k) {
+                // Coarse to fine from the chord's middle: its ends lie on the
+                // paths, and an obstacle between two classes is met near the
+                // middle (on the building this halved the points a blocked
+                // chord costs). The answer does not depend on the order.
+                const std::size_t points = pieces + 1;
+                forEachCoarseToFine(points, [&](std::size_t k) {
                     interrupted = stop_.fired();
                     if (!interrupted)
                     {
-                        si.getStateSpace()->interpolate(p, q, static_cast<double>(k) / static_cast<double>(pieces),
+                        const std::size_t at = (k + points / 2) % points;
+                        si.getStateSpace()->interpolate(p, q, static_cast<double>(at) / static_cast<double>(pieces),
                                                         between);
                         blocked = !countedIsValid(si, between);
                     }
