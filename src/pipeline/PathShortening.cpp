@@ -1,10 +1,9 @@
 #include "pipeline/PathShortening.h"
 
 #include "pipeline/CheckCounts.h"
-#include "pipeline/PathMoves.h"
+#include "pipeline/PassSharing.h"
 #include "pipeline/PathSampling.h"
 #include "pipeline/PeriodicCheck.h"
-#include "pipeline/PrefixTree.h"
 
 #include <algorithm>
 #include <map>
@@ -30,14 +29,7 @@ namespace ctopprm
             bool finished{false};
         };
 
-        /// An earlier path's pull, and how many leading states its path has
-        /// in common with the one pulled now.
-        struct EarlierPull
-        {
-            const PullTrace &trace;
-            const ompl::geometric::PathGeometric &result;
-            std::size_t commonStates;
-        };
+        using EarlierPull = EarlierPrefix<PullTrace>;
 
         /// An anchor's place on the paths' common suffixes: the suffix-tree
         /// node of its segment's first vertex, and its offset among that
@@ -45,26 +37,13 @@ namespace ctopprm
         /// after it, so two pulls with an anchor at one place go on alike.
         using SuffixPlace = std::pair<std::size_t, std::size_t>;
 
-        /// Where a finished pull had an anchor: its path and the anchor's entry in its trace.
-        struct AnchorEntry
-        {
-            std::size_t path;
-            std::size_t entry;
-        };
-
-        /// The earlier pulls' anchors by their places, for a pull of a path
-        /// whose states have the suffix-tree nodes \p nodes.
-        struct EarlierAnchors
-        {
-            const std::vector<std::size_t> &nodes;
-            const std::map<SuffixPlace, AnchorEntry> &places;
-            const std::vector<std::optional<PullTrace>> &traces;
-            const std::vector<ompl::geometric::PathGeometric> &results;
-        };
+        /// The earlier pulls' anchors by their places.
+        using AnchorPlaces = std::map<SuffixPlace, TraceEntry>;
+        using EarlierAnchors = EarlierSuffixes<PullTrace, AnchorPlaces>;
 
         /// Appends to \p result and \p trace what the earlier pull did from
         /// its anchor \p from on, for this pull's anchor at dense point \p anchor.
-        void continueAsEarlier(const EarlierAnchors &earlier, const AnchorEntry &from, std::size_t anchor,
+        void continueAsEarlier(const EarlierAnchors &earlier, const TraceEntry &from, std::size_t anchor,
                                ompl::geometric::PathGeometric &result, PullTrace *trace)
         {
             const auto &anchors = earlier.traces[from.path]->anchors;
@@ -200,16 +179,47 @@ namespace ctopprm
             bool finished{false};
         };
 
-        struct EarlierCut
+        using EarlierCut = EarlierPrefix<CutTrace>;
+
+        /// The earlier cuts' corners by the suffix-tree node of the corner:
+        /// a corner with the same state kept before it and the same path
+        /// after it is cut as the earlier one was, and so are all after it.
+        using CornerPlaces = std::multimap<std::size_t, TraceEntry>;
+        using EarlierCorners = EarlierSuffixes<CutTrace, CornerPlaces>;
+
+        /// The earlier corner at \p corner's place with \p previous kept before it, if any.
+        std::optional<TraceEntry> findCorner(const EarlierCorners &earlier, std::size_t corner,
+                                             const ompl::base::State *previous, const ompl::base::SpaceInformation &si)
         {
-            const CutTrace &trace;
-            const ompl::geometric::PathGeometric &result;
-            std::size_t commonStates;
-        };
+            const auto [first, last] = earlier.places.equal_range(earlier.nodes[corner]);
+            for (auto c = first; c != last; ++c)
+            {
+                const auto &kept = earlier.traces[c->second.path]->resultStates[c->second.entry - 1];
+                if (si.equalStates(earlier.results[c->second.path].getState(static_cast<unsigned int>(kept - 1)),
+                                   previous))
+                    return c->second;
+            }
+            return std::nullopt;
+        }
+
+        /// Appends to \p result and \p trace what the earlier cut did from its corner \p from on.
+        void cutAsEarlier(const EarlierCorners &earlier, const TraceEntry &from, ompl::geometric::PathGeometric &result,
+                          CutTrace &trace)
+        {
+            const auto &states = earlier.traces[from.path]->resultStates;
+            const auto &done = earlier.results[from.path];
+            const std::size_t kept = states[from.entry - 1];
+            const std::size_t have = result.getStateCount();
+            for (std::size_t k = kept; k < done.getStateCount(); ++k)
+                result.append(done.getState(static_cast<unsigned int>(k)));
+            for (std::size_t c = from.entry; c < states.size(); ++c)
+                trace.resultStates.push_back(states[c] - kept + have);
+        }
 
         ompl::geometric::PathGeometric cut(const ompl::geometric::PathGeometric &path, double uvdResolution,
                                            const ompl::base::PlannerTerminationCondition &ptc,
-                                           const std::optional<EarlierCut> &earlier, CutTrace &trace)
+                                           const std::optional<EarlierCut> &earlier, CutTrace &trace,
+                                           const EarlierCorners *later = nullptr)
         {
             const auto &si = path.getSpaceInformation();
             const std::size_t n = path.getStateCount();
@@ -237,12 +247,20 @@ namespace ctopprm
             ompl::base::State *freeA = si->allocState();
             ompl::base::State *freeB = si->allocState();
             PeriodicCheck stop(ptc, 16);
+            bool continued = false;
             for (std::size_t i = first; i + 1 < n && !stop.fired(); ++i)
             {
                 // The corner's first neighbour is the last state kept: the last
                 // chord's far end once a corner is cut.
                 const ompl::base::State *previous =
                     result.getState(static_cast<unsigned int>(result.getStateCount() - 1));
+                if (later)
+                    if (const auto from = findCorner(*later, i, previous, *si))
+                    {
+                        cutAsEarlier(*later, *from, result, trace);
+                        continued = true;
+                        break;
+                    }
                 const ompl::base::State *corner = path.getState(i);
                 const ompl::base::State *next = path.getState(i + 1);
                 trace.resultStates.push_back(result.getStateCount());
@@ -279,41 +297,14 @@ namespace ctopprm
                     result.append(corner);
                 trace.resultStates.back() = result.getStateCount();
             }
-            result.append(path.getState(n - 1));
+            if (!continued)
+                result.append(path.getState(n - 1));
             for (auto *state : {a, b, freeA, freeB})
                 si->freeState(state);
             trace.finished = !stop.fired();
             if (!trace.finished)
                 result = path;
             return result;
-        }
-
-        /// Runs \p pass over each path, from where the earlier path it shares
-        /// the longest prefix with left off; stops when ptc fires.
-        template <typename Trace, typename Earlier, typename Pass>
-        std::vector<ompl::geometric::PathGeometric>
-        eachSharingPrefixes(const std::vector<ompl::geometric::PathGeometric> &paths,
-                            const ompl::base::PlannerTerminationCondition &ptc, Pass &&pass)
-        {
-            PrefixTree tree;
-            std::vector<ompl::geometric::PathGeometric> results;
-            std::vector<std::optional<Trace>> traces;
-            results.reserve(paths.size());
-            traces.reserve(paths.size());
-            for (std::size_t i = 0; i < paths.size() && !ptc; ++i)
-            {
-                const auto match = tree.add(paths[i], i);
-                std::optional<Earlier> earlier;
-                if (match && traces[match->path])
-                    earlier.emplace(Earlier{*traces[match->path], results[match->path], match->states});
-                Trace trace;
-                auto result = pass(paths[i], earlier, trace);
-                appendMoved(results, result);
-                traces.emplace_back();
-                if (trace.finished)
-                    traces.back() = std::move(trace);
-            }
-            return results;
         }
     } // namespace
 
@@ -331,39 +322,21 @@ namespace ctopprm
                                                          double uvdResolution,
                                                          const ompl::base::PlannerTerminationCondition &ptc)
     {
-        PrefixTree prefixes;
-        PrefixTree suffixes;
-        std::map<SuffixPlace, AnchorEntry> places;
-        std::vector<ompl::geometric::PathGeometric> results;
-        std::vector<std::optional<PullTrace>> traces;
-        results.reserve(paths.size());
-        traces.reserve(paths.size());
-        for (std::size_t i = 0; i < paths.size() && !ptc; ++i)
-        {
-            const auto &path = paths[i];
-            const auto match = prefixes.add(path, i);
-            std::optional<EarlierPull> earlier;
-            if (match && traces[match->path])
-                earlier.emplace(EarlierPull{*traces[match->path], results[match->path], match->states});
-            const auto nodes = suffixes.addSuffixes(path, i);
-            const EarlierAnchors later{nodes, places, traces, results};
-            PullTrace trace;
-            auto result = pull(path, uvdResolution, ptc, earlier, &trace, &later);
-            appendMoved(results, result);
-            traces.emplace_back();
-            if (!trace.finished)
-                continue;
-            // The first pull to set an anchor at a place keeps it.
-            const DensePoints dense(path, uvdResolution);
-            for (std::size_t e = 0; e < trace.anchors.size(); ++e)
-            {
-                const std::size_t at = trace.anchors[e].dense;
-                const std::size_t vertex = dense.vertexAt(at);
-                places.emplace(SuffixPlace{nodes[vertex], at - dense.vertexPoint(vertex)}, AnchorEntry{i, e});
-            }
-            traces.back() = std::move(trace);
-        }
-        return results;
+        return eachSharingWork<PullTrace, AnchorPlaces>(
+            paths, ptc,
+            [&](const auto &path, const auto &earlier, PullTrace &trace, const EarlierAnchors &later) {
+                return pull(path, uvdResolution, ptc, earlier, &trace, &later);
+            },
+            [&](const auto &path, std::size_t id, const auto &nodes, const PullTrace &trace, AnchorPlaces &places) {
+                // The first pull to set an anchor at a place keeps it.
+                const DensePoints dense(path, uvdResolution);
+                for (std::size_t e = 0; e < trace.anchors.size(); ++e)
+                {
+                    const std::size_t at = trace.anchors[e].dense;
+                    const std::size_t vertex = dense.vertexAt(at);
+                    places.emplace(SuffixPlace{nodes[vertex], at - dense.vertexPoint(vertex)}, TraceEntry{id, e});
+                }
+            });
     }
 
     ompl::geometric::PathGeometric cutCorners(const ompl::geometric::PathGeometric &path, double uvdResolution,
@@ -377,10 +350,15 @@ namespace ctopprm
                                                                double uvdResolution,
                                                                const ompl::base::PlannerTerminationCondition &ptc)
     {
-        return eachSharingPrefixes<CutTrace, EarlierCut>(paths, ptc,
-                                                         [&](const auto &path, const auto &earlier, CutTrace &trace) {
-                                                             return cut(path, uvdResolution, ptc, earlier, trace);
-                                                         });
+        return eachSharingWork<CutTrace, CornerPlaces>(
+            paths, ptc,
+            [&](const auto &path, const auto &earlier, CutTrace &trace, const EarlierCorners &later) {
+                return cut(path, uvdResolution, ptc, earlier, trace, &later);
+            },
+            [](const auto &path, std::size_t id, const auto &nodes, const CutTrace &, CornerPlaces &places) {
+                for (std::size_t corner = 1; corner + 1 < path.getStateCount(); ++corner)
+                    places.emplace(nodes[corner], TraceEntry{id, corner});
+            });
     }
 
     ompl::geometric::PathGeometric tightenPath(const ompl::geometric::PathGeometric &path, double uvdResolution,

@@ -25,9 +25,12 @@ namespace ctopprm
     /// The forward pass of shortenPath() alone on each path (half the
     /// checks, for paths that are shortened again later), the results in the
     /// paths' order. A path that begins with some states of an earlier one
-    /// gets the anchors the two share without checking them again: the
-    /// result is the one the pass alone gives. Stops when \p ptc fires, with
-    /// the results of the paths before.
+    /// gets the anchors the two share without checking them again, and an
+    /// anchor at a point where an earlier pull had one, on a common suffix,
+    /// goes on as that pull did: each result is the one the pass alone gives
+    /// (on the poles and the building this left a seventh of the pass's
+    /// checks; src/pipeline/PassSharing.h). Stops when \p ptc fires, with the
+    /// results of the paths before.
     std::vector<ompl::geometric::PathGeometric> pullEach(const std::vector<ompl::geometric::PathGeometric> &paths,
                                                          double uvdResolution,
                                                          const ompl::base::PlannerTerminationCondition &ptc);
@@ -52,8 +55,9 @@ namespace ctopprm
     ompl::geometric::PathGeometric cutCorners(const ompl::geometric::PathGeometric &path, double uvdResolution,
                                               const ompl::base::PlannerTerminationCondition &ptc);
 
-    /// cutCorners() on each path, sharing the cuts of common prefixes as
-    /// pullEach() shares anchors.
+    /// cutCorners() on each path, sharing the cuts of common prefixes, and
+    /// of common suffixes from a corner with the same state kept before it,
+    /// as pullEach() shares anchors.
     std::vector<ompl::geometric::PathGeometric> cutCornersEach(const std::vector<ompl::geometric::PathGeometric> &paths,
                                                                double uvdResolution,
                                                                const ompl::base::PlannerTerminationCondition &ptc);

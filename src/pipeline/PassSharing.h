@@ -1,0 +1,89 @@
+#pragma once
+
+#include "pipeline/PathMoves.h"
+#include "pipeline/PrefixTree.h"
+
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/geometric/PathGeometric.h>
+
+#include <optional>
+#include <vector>
+
+namespace ctopprm
+{
+    /// \file
+    /// A pass along each path of a list (a pull, a corner cut) that shares
+    /// the work of the earlier paths: the raw paths of one cluster graph are
+    /// its edges' paths joined end to end, so most begin as an earlier one
+    /// does and end as another does. A pass whose steps read only the states
+    /// before them replays an earlier pass on the common prefix; one whose
+    /// steps read only what lies after a point goes on as an earlier pass did
+    /// from the same point of a common suffix. Each pass records a trace of
+    /// its steps for the later ones.
+
+    /// An earlier pass over a path with a common prefix: its trace and
+    /// result, and how many leading states the two paths share.
+    template <typename Trace> struct EarlierPrefix
+    {
+        const Trace &trace;
+        const ompl::geometric::PathGeometric &result;
+        std::size_t commonStates;
+    };
+
+    /// Where a finished pass was at a point of its path: the path and the
+    /// point's entry in its trace.
+    struct TraceEntry
+    {
+        std::size_t path;
+        std::size_t entry;
+    };
+
+    /// The earlier finished passes, with the \p places of their points on
+    /// the paths' suffixes, for a pass over a path whose states have the
+    /// suffix-tree nodes \p nodes (PrefixTree::addSuffixes).
+    template <typename Trace, typename Places> struct EarlierSuffixes
+    {
+        const std::vector<std::size_t> &nodes;
+        const Places &places;
+        const std::vector<std::optional<Trace>> &traces;
+        const std::vector<ompl::geometric::PathGeometric> &results;
+    };
+
+    /// Runs \p pass(path, earlierPrefix, trace, earlierSuffixes) over each
+    /// of \p paths in order, each result in its path's place; after a
+    /// finished pass (trace.finished) \p record(path, id, nodes, trace,
+    /// places) adds its points to the places. Stops when \p ptc fires, with
+    /// the results of the paths before.
+    template <typename Trace, typename Places, typename Pass, typename Record>
+    std::vector<ompl::geometric::PathGeometric>
+    eachSharingWork(const std::vector<ompl::geometric::PathGeometric> &paths,
+                    const ompl::base::PlannerTerminationCondition &ptc, Pass &&pass, Record &&record)
+    {
+        PrefixTree prefixes;
+        PrefixTree suffixes;
+        Places places;
+        std::vector<ompl::geometric::PathGeometric> results;
+        std::vector<std::optional<Trace>> traces;
+        results.reserve(paths.size());
+        traces.reserve(paths.size());
+        for (std::size_t i = 0; i < paths.size() && !ptc; ++i)
+        {
+            const auto &path = paths[i];
+            const auto match = prefixes.add(path, i);
+            std::optional<EarlierPrefix<Trace>> earlier;
+            if (match && traces[match->path])
+                earlier.emplace(EarlierPrefix<Trace>{*traces[match->path], results[match->path], match->states});
+            const auto nodes = suffixes.addSuffixes(path, i);
+            const EarlierSuffixes<Trace, Places> later{nodes, places, traces, results};
+            Trace trace;
+            auto result = pass(path, earlier, trace, later);
+            appendMoved(results, result);
+            traces.emplace_back();
+            if (!trace.finished)
+                continue;
+            record(path, i, nodes, trace, places);
+            traces.back() = std::move(trace);
+        }
+        return results;
+    }
+} // namespace ctopprm
