@@ -98,6 +98,7 @@ add_library(ctopprm_scene
   src/scene/GateLabeller.cpp
   src/scene/LossFunnel.cpp
   src/scene/AabbTree.cpp
+  src/scene/UniformGrid.cpp
   src/scene/PrimitiveDistance.cpp
   src/scene/PrimitiveWorld.cpp
   src/scene/SceneSetup.cpp)

@@ -31,6 +31,7 @@ add_executable(ctopprm_scene_tests
   scene/SceneLoaderTest.cpp
   scene/WallDecompositionTest.cpp
   scene/CollisionWorldTest.cpp
+  scene/UniformGridTest.cpp
   scene/CollisionBackendsTest.cpp
   scene/PrimitiveDistanceTest.cpp
   scene/MotionValidatorsTest.cpp

@@ -8,7 +8,7 @@
 namespace ctopprm::scene
 {
     PrimitiveWorld::PrimitiveWorld(std::vector<Primitive> primitives)
-        : primitives_(std::move(primitives)), bounds_(boundsOf(primitives_)), tree_(bounds_)
+        : primitives_(std::move(primitives)), bounds_(boundsOf(primitives_)), grid_(bounds_), tree_(bounds_)
     {}
 
     std::vector<AlignedBox> PrimitiveWorld::boundsOf(const std::vector<Primitive> &primitives)
@@ -24,12 +24,20 @@ namespace ctopprm::scene
     {
         const Eigen::Vector3d r = Eigen::Vector3d::Constant(radius);
         const AlignedBox swept{a.cwiseMin(b) - r, a.cwiseMax(b) + r};
+        // Touching counts as a collision, as FCL's does.
+        auto clear = [&](std::uint32_t i) {
+            return std::visit([&](const auto &shape) { return segmentDistance(a, b, shape); }, primitives_[i]) > radius;
+        };
+        // The grid for a state: a motion's box meets more cells, each listing
+        // the walls it crosses again, and the tree was faster for motions.
+        if (a == b)
+            if (const auto inGrid = grid_.visitOverlapping(swept, clear))
+                return *inGrid;
         return tree_.visitOverlapping(swept, [&](std::uint32_t i) {
             const auto &box = bounds_[i];
             if ((box.min.array() > swept.max.array()).any() || (box.max.array() < swept.min.array()).any())
                 return true;
-            // Touching counts as a collision, as FCL's does.
-            return std::visit([&](const auto &shape) { return segmentDistance(a, b, shape); }, primitives_[i]) > radius;
+            return clear(i);
         });
     }
 

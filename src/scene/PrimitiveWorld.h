@@ -1,6 +1,7 @@
 #pragma once
 
 #include "scene/AabbTree.h"
+#include "scene/UniformGrid.h"
 
 #include <ctopprm/scene/Scene.h>
 
@@ -12,8 +13,9 @@
 namespace ctopprm::scene
 {
     /// The analytic collision back end: boxes, cylinders and spheres behind
-    /// a bounding-volume hierarchy, queried with the closed-form distances of
-    /// PrimitiveDistance.h. Meshes are not primitives (CollisionWorld keeps
+    /// a uniform grid (states: a query that meets at most eight of its cells)
+    /// and a bounding-volume hierarchy (motions and larger spheres), queried
+    /// with the closed-form distances of PrimitiveDistance.h. Meshes are not primitives (CollisionWorld keeps
     /// them in FCL).
     class PrimitiveWorld
     {
@@ -36,7 +38,8 @@ namespace ctopprm::scene
         static std::vector<AlignedBox> boundsOf(const std::vector<Primitive> &primitives);
 
         std::vector<Primitive> primitives_;
-        std::vector<AlignedBox> bounds_;
-        AabbTree tree_;
+        std::vector<AlignedBox> bounds_; ///< of each primitive
+        UniformGrid grid_;               ///< over bounds_, for the states
+        AabbTree tree_;                  ///< over bounds_, for the others
     };
 } // namespace ctopprm::scene
