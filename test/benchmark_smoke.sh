@@ -14,7 +14,8 @@ grep -q '| 0-2-0 | 2 | CTopPRM |' "$out/tables/tables.md"
 grep -q '| poles poles2 (n = 4) | BlockingSpheres |' "$out/tables/tables.md"
 test "$(wc -l < "$out/tables/runs.jsonl")" -eq $((2 * 3 * 4))
 test -s "$out/tables/samples.png"
-"$ompl" --runs 2 --only windows-0-2-0 --planners CTopPRM,PRM --time-limit 2 --out "$out/ompl" 2> /dev/null
+# From $out: OMPL's Benchmark writes its console copy where it runs.
+(cd "$out" && "$ompl" --runs 2 --only windows-0-2-0 --planners CTopPRM,PRM --time-limit 2 --out "$out/ompl" 2> /dev/null)
 ompl_benchmark_statistics "$out/ompl/windows-0-2-0-default.log" -d "$out/ompl/db.sqlite" > /dev/null
 test "$(sqlite3 "$out/ompl/db.sqlite" 'SELECT COUNT(*) FROM runs;')" -eq 4
 "$stages" --benchmark_filter='UVDCheck|StateCheck|MotionCheck' --benchmark_min_time=0.01 > "$out/stages.txt" 2>&1
