@@ -28,7 +28,7 @@ namespace ctopprm
     /// gets the anchors the two share without checking them again, and an
     /// anchor at a point where an earlier pull had one, on a common suffix,
     /// goes on as that pull did: each result is the one the pass alone gives
-    /// (on the poles and the building this left a seventh of the pass's
+    /// (on the poles and the building this left about an eighth of the pass's
     /// checks; src/pipeline/PassSharing.h). Stops when \p ptc fires, with the
     /// results of the paths before.
     std::vector<ompl::geometric::PathGeometric> pullEach(const std::vector<ompl::geometric::PathGeometric> &paths,
