@@ -62,8 +62,7 @@ namespace
             clustering = refineClusters(*roadmap, *paths, refinementSettings(settings), never);
             graph = buildClusterGraph(*roadmap, clustering, findConnections(roadmap->graph(), clustering, never),
                                       *paths, never);
-            for (const auto &p : search())
-                raw.push_back(assemblePath(space.si, graph, p));
+            raw = assemblePaths(space.si, graph, search());
             distinct = filterPaths(raw, filterSettings(), never, statistics);
         }
         ~Stages()

@@ -44,7 +44,7 @@ namespace ctopprm
         /// Appends to \p result and \p trace what the earlier pull did from
         /// its anchor \p from on, for this pull's anchor at dense point \p anchor.
         void continueAsEarlier(const EarlierAnchors &earlier, const TraceEntry &from, std::size_t anchor,
-                               ompl::geometric::PathGeometric &result, PullTrace *trace)
+                               ompl::geometric::PathGeometric &result, PullTrace &trace)
         {
             const auto &anchors = earlier.traces[from.path]->anchors;
             const auto &done = earlier.results[from.path];
@@ -52,14 +52,12 @@ namespace ctopprm
             const std::size_t have = result.getStateCount();
             for (std::size_t k = kept; k < done.getStateCount(); ++k)
                 result.append(done.getState(static_cast<unsigned int>(k)));
-            if (trace == nullptr)
-                return;
             // Both paths end with the same dense points: indices shift by
             // where the anchor is on each.
             for (std::size_t e = from.entry; e < anchors.size(); ++e)
-                trace->anchors.push_back({anchors[e].dense - anchors[from.entry].dense + anchor,
-                                          anchors[e].blocked - anchors[from.entry].dense + anchor,
-                                          anchors[e].resultStates - kept + have});
+                trace.anchors.push_back({anchors[e].dense - anchors[from.entry].dense + anchor,
+                                         anchors[e].blocked - anchors[from.entry].dense + anchor,
+                                         anchors[e].resultStates - kept + have});
         }
 
         /// One greedy pass from the path's first state to its last. A point
@@ -68,10 +66,10 @@ namespace ctopprm
         /// need no validity check of their own. With \p earlier, the anchors
         /// it shares are copied, not checked again; with \p later, an anchor
         /// at the place of an earlier pull's goes on as that pull did; \p
-        /// trace, when given, receives this pass's anchors.
+        /// trace receives this pass's anchors.
         ompl::geometric::PathGeometric pull(const ompl::geometric::PathGeometric &path, double uvdResolution,
                                             const ompl::base::PlannerTerminationCondition &ptc,
-                                            const std::optional<EarlierPull> &earlier, PullTrace *trace,
+                                            const std::optional<EarlierPull> &earlier, PullTrace &trace,
                                             const EarlierAnchors *later = nullptr)
         {
             const auto &si = path.getSpaceInformation();
@@ -101,8 +99,7 @@ namespace ctopprm
                     }
                     anchor = a.blocked - 1;
                     replayedStates = a.resultStates;
-                    if (trace)
-                        trace->anchors.push_back(a);
+                    trace.anchors.push_back(a);
                 }
             }
             for (std::size_t k = 0; k < replayedStates; ++k)
@@ -147,16 +144,14 @@ namespace ctopprm
                     dense.state(reach, next);
                     if (si->distance(anchorState, next) > 0)
                         result.append(next);
-                    if (trace)
-                        trace->anchors.push_back({anchor, reach + 1, result.getStateCount()});
+                    trace.anchors.push_back({anchor, reach + 1, result.getStateCount()});
                     std::swap(anchorState, next);
                     anchor = reach;
                 }
             }
             si->freeState(anchorState);
             si->freeState(next);
-            if (trace)
-                trace->finished = complete;
+            trace.finished = complete;
             // One named result, so that it is not copied on return.
             if (!complete)
                 result = path;
@@ -166,7 +161,8 @@ namespace ctopprm
         ompl::geometric::PathGeometric pull(const ompl::geometric::PathGeometric &path, double uvdResolution,
                                             const ompl::base::PlannerTerminationCondition &ptc)
         {
-            return pull(path, uvdResolution, ptc, std::nullopt, nullptr);
+            PullTrace unused;
+            return pull(path, uvdResolution, ptc, std::nullopt, unused);
         }
 
         /// The result's states after each corner: a path that begins with
@@ -325,7 +321,7 @@ namespace ctopprm
         return eachSharingWork<PullTrace, AnchorPlaces>(
             paths, ptc,
             [&](const auto &path, const auto &earlier, PullTrace &trace, const EarlierAnchors &later) {
-                return pull(path, uvdResolution, ptc, earlier, &trace, &later);
+                return pull(path, uvdResolution, ptc, earlier, trace, &later);
             },
             [&](const auto &path, std::size_t id, const auto &nodes, const PullTrace &trace, AnchorPlaces &places) {
                 // The first pull to set an anchor at a place keeps it.

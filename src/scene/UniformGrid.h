@@ -25,24 +25,17 @@ namespace ctopprm::scene
 
         /// Calls \p visit(index) once for every box that overlaps \p query,
         /// until it returns false; returns false when it was stopped, true
-        /// when it was not, nothing (and visits none) when \p query meets
-        /// more than \p maxQueryCells cells.
-        template <typename Visit>
-        std::optional<bool> visitOverlapping(const AlignedBox &query, Visit &&visit,
-                                             std::size_t maxQueryCells = 8) const
+        /// when it was not, nothing (and visits none) when \p query is wider
+        /// than a cell on some axis. A query no wider meets at most two cells
+        /// an axis, eight in all.
+        template <typename Visit> std::optional<bool> visitOverlapping(const AlignedBox &query, Visit &&visit) const
         {
             if (boxes_.empty() || !overlaps(query, bounds_))
                 return true;
-            // Wider than a cell on some axis: more than eight cells, usually.
-            if (((query.max - query.min).array() > cellSize_).any() && maxQueryCells <= 8)
+            if (((query.max - query.min).array() > cellSize_).any())
                 return std::nullopt;
             const auto lo = cellOf(query.min);
             const auto hi = cellOf(query.max);
-            std::size_t count = 1;
-            for (int a = 0; a < 3; ++a)
-                count *= static_cast<std::size_t>(hi[a] - lo[a] + 1);
-            if (count > maxQueryCells)
-                return std::nullopt;
             for (int z = lo[2]; z <= hi[2]; ++z)
                 for (int y = lo[1]; y <= hi[1]; ++y)
                     for (int x = lo[0]; x <= hi[0]; ++x)
