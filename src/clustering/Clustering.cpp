@@ -23,7 +23,7 @@ namespace ctopprm
         void settle(const RoadmapGraph &graph, Clustering &c, Heap &heap,
                     const ompl::base::PlannerTerminationCondition &ptc)
         {
-            PeriodicCheck stop(ptc, 256);
+            PeriodicCheck stop(ptc);
             while (!heap.empty() && !stop.fired())
             {
                 const auto [d, u] = heap.top();
@@ -86,7 +86,7 @@ namespace ctopprm
     {
         std::map<std::pair<int, int>, Connection> pairs;
         std::map<std::pair<int, int>, std::vector<ClusterBridge>> bridges;
-        PeriodicCheck stop(ptc, 256);
+        PeriodicCheck stop(ptc);
         for (const auto e : boost::make_iterator_range(boost::edges(graph)))
         {
             if (stop.fired())
@@ -195,7 +195,7 @@ namespace ctopprm
         if (perCluster == 0)
             return {};
         std::vector<std::vector<Found>> best(c.clusterCount());
-        PeriodicCheck stop(ptc, 64);
+        PeriodicCheck stop(ptc);
         for (const auto e : boost::make_iterator_range(boost::edges(graph)))
         {
             if (stop.fired())
@@ -214,6 +214,10 @@ namespace ctopprm
             const Vertex halfU = halfway(c, u, top);
             const Vertex halfV = halfway(c, v, top);
             const Found found{{k, u, v, length, distance(halfU, halfV)}, halfU, halfV};
+            // No narrower than the narrowest kept, it would go last and out
+            // again, and any cycle it stands beside is at least as wide.
+            if (kept.size() == perCluster && found.cycle.width <= kept.back().cycle.width)
+                continue;
             // Cycles whose branches pass near the same halfway points are one
             // cycle closed by edges side by side: the widest stands for them.
             const auto same = std::find_if(kept.begin(), kept.end(), [&](const Found &other) {

@@ -107,10 +107,11 @@ namespace ctopprm
         ompl::base::State *q = si.allocState();
         unsigned int used = 0;
         bool connected = false;
-        for (unsigned int batch = firstBatch; !ptc; batch = nextBatch)
+        PeriodicCheck stop(ptc);
+        for (unsigned int batch = firstBatch; !stop.fired(); batch = nextBatch)
         {
             auto budget = static_cast<unsigned long long>(batch) * attempts;
-            for (unsigned int i = 0; i < batch && sampleValid(sampler, si, q, budget, ptc); ++i, ++used)
+            for (unsigned int i = 0; i < batch && sampleValid(sampler, si, q, budget, stop); ++i, ++used)
                 insert(q);
             if ((connected = graph.connectsQuery()))
                 break;

@@ -29,7 +29,7 @@ namespace ctopprm
                 : a_(a)
                 , b_(b)
                 , uvdResolution_(uvdResolution)
-                , stop_(ptc, 32)
+                , stop_(ptc)
                 , p_(a.spaceInformation()->allocState())
                 , q_(a.spaceInformation()->allocState())
             {}
@@ -102,7 +102,7 @@ namespace ctopprm
             const ArcLengthSamples &a_;
             const ArcLengthSamples &b_;
             double uvdResolution_;
-            PeriodicCheck stop_;   ///< a chord is cheap: ptc is asked every 32
+            PeriodicCheck stop_;
             ompl::base::State *p_; ///< the chord's ends, written for each test
             ompl::base::State *q_;
             struct Tested

@@ -84,7 +84,7 @@ namespace ctopprm
                            ? std::numeric_limits<double>::infinity()
                            : g[e].length;
             });
-        PeriodicCheck stop(ptc, 256);
+        PeriodicCheck stop(ptc);
         try
         {
             boost::dijkstra_shortest_paths(g, from,
@@ -149,13 +149,15 @@ namespace ctopprm
         auto bridgeBudget = static_cast<unsigned long long>(count) * bridges.attempts;
         const double deviation = bridges.scale * std::pow(sampler_.regionMeasure() / std::max(1u, settings_.samples),
                                                           1.0 / std::max(1u, si->getStateDimension()));
+        PeriodicCheck stop(ptc);
         auto wanted = [&](unsigned int n) { return roadmap_.vertexCount() - first < n; };
         auto addUniform = [&](unsigned int until) {
-            while (wanted(until) && sampleValid(sampler_, *si, candidate, budget, ptc))
+            while (wanted(until) && sampleValid(sampler_, *si, candidate, budget, stop))
                 neighbours_->index.add(roadmap_.addVertex(candidate));
         };
         addUniform(count - bridgeCount);
-        while (bridgeCount > 0 && wanted(count) && sampleBridge(sampler_, *si, candidate, deviation, bridgeBudget, ptc))
+        while (bridgeCount > 0 && wanted(count) &&
+               sampleBridge(sampler_, *si, candidate, deviation, bridgeBudget, stop))
             neighbours_->index.add(roadmap_.addVertex(candidate));
         addUniform(count);
         si->freeState(candidate);
@@ -163,7 +165,7 @@ namespace ctopprm
         // Every vertex not yet joined tries its k nearest, so the first batch
         // joins each sample (start and goal too) to its own nearest neighbours
         // as the paper's roadmap does.
-        for (; joined_ < roadmap_.vertexCount() && !ptc; ++joined_)
+        for (; joined_ < roadmap_.vertexCount() && !stop.fired(); ++joined_)
         {
             const Vertex v = joined_;
             tried.emplace_back();

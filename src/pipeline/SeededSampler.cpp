@@ -205,9 +205,9 @@ namespace ctopprm
     }
 
     bool sampleValid(SeededSampler &sampler, const ompl::base::SpaceInformation &si, ompl::base::State *out,
-                     unsigned long long &budget, const ompl::base::PlannerTerminationCondition &ptc)
+                     unsigned long long &budget, PeriodicCheck &stop)
     {
-        while (budget > 0 && !ptc)
+        while (budget > 0 && !stop.fired())
         {
             --budget;
             if (sampler.sample(out) && countedIsValid(si, out))
@@ -217,12 +217,12 @@ namespace ctopprm
     }
 
     bool sampleBridge(SeededSampler &sampler, const ompl::base::SpaceInformation &si, ompl::base::State *out,
-                      double deviation, unsigned long long &budget, const ompl::base::PlannerTerminationCondition &ptc)
+                      double deviation, unsigned long long &budget, PeriodicCheck &stop)
     {
         ompl::base::State *end = si.allocState();
         ompl::base::State *other = si.allocState();
         bool found = false;
-        while (!found && budget > 0 && !ptc)
+        while (!found && budget > 0 && !stop.fired())
         {
             --budget;
             if (!sampler.sample(end) || countedIsValid(si, end))

@@ -1,6 +1,7 @@
 #pragma once
 
-#include <ompl/base/PlannerTerminationCondition.h>
+#include "pipeline/PeriodicCheck.h"
+
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/StateSampler.h>
 #include <ompl/util/RandomNumbers.h>
@@ -76,14 +77,14 @@ namespace ctopprm
     };
 
     /// Draws until \p out is a valid state, each draw taken from \p budget;
-    /// none once \p ptc has fired. False when the budget ran out first.
+    /// none once \p stop has fired. False when the budget ran out first.
     bool sampleValid(SeededSampler &sampler, const ompl::base::SpaceInformation &si, ompl::base::State *out,
-                     unsigned long long &budget, const ompl::base::PlannerTerminationCondition &ptc);
+                     unsigned long long &budget, PeriodicCheck &stop);
 
     /// Bridge tests until one passes, each taken from \p budget: a draw that
     /// is invalid, a state near it (SeededSampler::sampleNear, \p deviation)
     /// that is invalid too, and their midpoint, written to \p out, valid.
-    /// None once \p ptc has fired. False when the budget ran out first.
+    /// None once \p stop has fired. False when the budget ran out first.
     bool sampleBridge(SeededSampler &sampler, const ompl::base::SpaceInformation &si, ompl::base::State *out,
-                      double deviation, unsigned long long &budget, const ompl::base::PlannerTerminationCondition &ptc);
+                      double deviation, unsigned long long &budget, PeriodicCheck &stop);
 } // namespace ctopprm
