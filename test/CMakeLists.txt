@@ -6,6 +6,7 @@ add_executable(ctopprm_tests
   PlannerSettingsTest.cpp
   CTopPRMTest.cpp
   MultiPathPlannerTest.cpp
+  pipeline/PeriodicCheckTest.cpp
   pipeline/SeededSamplerTest.cpp
   pipeline/NeighbourIndexTest.cpp
   pipeline/RoadmapTest.cpp

@@ -23,7 +23,7 @@ namespace ctopprm
         void settle(const RoadmapGraph &graph, Clustering &c, Heap &heap,
                     const ompl::base::PlannerTerminationCondition &ptc)
         {
-            PeriodicCheck stop(ptc);
+            PeriodicCheck stop(ptc, 256);
             while (!heap.empty() && !stop.fired())
             {
                 const auto [d, u] = heap.top();
@@ -86,7 +86,7 @@ namespace ctopprm
     {
         std::map<std::pair<int, int>, Connection> pairs;
         std::map<std::pair<int, int>, std::vector<ClusterBridge>> bridges;
-        PeriodicCheck stop(ptc);
+        PeriodicCheck stop(ptc, 256);
         for (const auto e : boost::make_iterator_range(boost::edges(graph)))
         {
             if (stop.fired())
@@ -195,7 +195,7 @@ namespace ctopprm
         if (perCluster == 0)
             return {};
         std::vector<std::vector<Found>> best(c.clusterCount());
-        PeriodicCheck stop(ptc);
+        PeriodicCheck stop(ptc, 64);
         for (const auto e : boost::make_iterator_range(boost::edges(graph)))
         {
             if (stop.fired())

@@ -107,7 +107,7 @@ namespace ctopprm
         ompl::base::State *q = si.allocState();
         unsigned int used = 0;
         bool connected = false;
-        PeriodicCheck stop(ptc);
+        PeriodicCheck stop(ptc, 32);
         for (unsigned int batch = firstBatch; !stop.fired(); batch = nextBatch)
         {
             auto budget = static_cast<unsigned long long>(batch) * attempts;

@@ -29,7 +29,7 @@ namespace ctopprm
                 : a_(a)
                 , b_(b)
                 , uvdResolution_(uvdResolution)
-                , stop_(ptc)
+                , stop_(ptc, 32)
                 , p_(a.spaceInformation()->allocState())
                 , q_(a.spaceInformation()->allocState())
             {}

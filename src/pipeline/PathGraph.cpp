@@ -20,7 +20,7 @@ namespace ctopprm
         {
         public:
             Search(const PathGraph &graph, double maxLength, const ompl::base::PlannerTerminationCondition &ptc)
-                : graph_(graph.graph), paths_(graph), goal_(graph.goal), maxLength_(maxLength), stop_(ptc)
+                : graph_(graph.graph), paths_(graph), goal_(graph.goal), maxLength_(maxLength), stop_(ptc, 64)
             {}
 
             /// Appends to \p found the paths from \p start that pass exactly

@@ -106,7 +106,7 @@ namespace ctopprm
                 result.append(earlier ? earlier->result.getState(static_cast<unsigned int>(k)) : path.getState(0));
             dense.state(anchor, anchorState);
             // A motion check can be as cheap as the question to ptc.
-            PeriodicCheck stop(ptc);
+            PeriodicCheck stop(ptc, 16);
             bool complete = true;
             std::size_t vertex = 0;
             while (complete && anchor + 1 < m)
@@ -242,7 +242,7 @@ namespace ctopprm
             ompl::base::State *b = si->allocState();
             ompl::base::State *freeA = si->allocState();
             ompl::base::State *freeB = si->allocState();
-            PeriodicCheck stop(ptc);
+            PeriodicCheck stop(ptc, 16);
             bool continued = false;
             for (std::size_t i = first; i + 1 < n && !stop.fired(); ++i)
             {

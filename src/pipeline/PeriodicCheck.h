@@ -2,6 +2,7 @@
 
 #include <ompl/base/PlannerTerminationCondition.h>
 
+#include <algorithm>
 #include <chrono>
 
 namespace ctopprm
@@ -9,13 +10,15 @@ namespace ctopprm
     /// Whether \p ptc has fired, asked every so many calls. Asking costs a
     /// clock read or more (30 ns on the project's machine, a fifth of a bridge
     /// test), so a loop of cheap steps asks every few dozen microseconds: the
-    /// number of calls between questions doubles while they come sooner than
-    /// that and halves while they come later, so a slow step (a user's
-    /// expensive checker) is followed by a question at once.
+    /// number of calls between questions doubles, up to \p longestPeriod,
+    /// while they come sooner than that, and shrinks at once in proportion
+    /// when they come later, so after a slow step (a user's expensive
+    /// checker) the next question comes at most \p longestPeriod calls on.
     class PeriodicCheck
     {
     public:
-        explicit PeriodicCheck(const ompl::base::PlannerTerminationCondition &ptc) : ptc_(ptc), lastAsked_(Clock::now())
+        PeriodicCheck(const ompl::base::PlannerTerminationCondition &ptc, unsigned int longestPeriod)
+            : ptc_(ptc), longestPeriod_(longestPeriod), lastAsked_(Clock::now())
         {}
         bool fired()
         {
@@ -25,21 +28,21 @@ namespace ctopprm
             const auto now = Clock::now();
             const auto since = now - lastAsked_;
             lastAsked_ = now;
-            if (since < soonest && period_ < longestPeriod)
-                period_ *= 2;
-            else if (since > latest && period_ > 1)
-                period_ /= 2;
+            if (since < soonest)
+                period_ = std::min(2 * period_, longestPeriod_);
+            else if (since > latest)
+                period_ = std::max(1u, static_cast<unsigned int>(period_ * soonest.count() / since.count()));
             fired_ = ptc_;
             return fired_;
         }
 
     private:
         using Clock = std::chrono::steady_clock;
-        static constexpr auto soonest = std::chrono::microseconds(10);
-        static constexpr auto latest = std::chrono::microseconds(40);
-        static constexpr unsigned int longestPeriod = 1024;
+        static constexpr Clock::duration soonest = std::chrono::microseconds(10);
+        static constexpr Clock::duration latest = std::chrono::microseconds(40);
 
         const ompl::base::PlannerTerminationCondition &ptc_;
+        unsigned int longestPeriod_;
         Clock::time_point lastAsked_;
         unsigned int period_{1};
         unsigned int calls_{0};

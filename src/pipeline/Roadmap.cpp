@@ -84,7 +84,7 @@ namespace ctopprm
                            ? std::numeric_limits<double>::infinity()
                            : g[e].length;
             });
-        PeriodicCheck stop(ptc);
+        PeriodicCheck stop(ptc, 256);
         try
         {
             boost::dijkstra_shortest_paths(g, from,
@@ -149,7 +149,7 @@ namespace ctopprm
         auto bridgeBudget = static_cast<unsigned long long>(count) * bridges.attempts;
         const double deviation = bridges.scale * std::pow(sampler_.regionMeasure() / std::max(1u, settings_.samples),
                                                           1.0 / std::max(1u, si->getStateDimension()));
-        PeriodicCheck stop(ptc);
+        PeriodicCheck stop(ptc, 32);
         auto wanted = [&](unsigned int n) { return roadmap_.vertexCount() - first < n; };
         auto addUniform = [&](unsigned int until) {
             while (wanted(until) && sampleValid(sampler_, *si, candidate, budget, stop))
@@ -165,7 +165,7 @@ namespace ctopprm
         // Every vertex not yet joined tries its k nearest, so the first batch
         // joins each sample (start and goal too) to its own nearest neighbours
         // as the paper's roadmap does.
-        for (; joined_ < roadmap_.vertexCount() && !stop.fired(); ++joined_)
+        for (; joined_ < roadmap_.vertexCount() && !ptc; ++joined_)
         {
             const Vertex v = joined_;
             tried.emplace_back();
