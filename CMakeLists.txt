@@ -33,6 +33,8 @@ endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(CTopPRMDependencies)
+# Header-only and used inside the library alone (src/pipeline/RandomSource.h).
+find_path(PCG_INCLUDE_DIR pcg_random.hpp REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(assimp REQUIRED)
 if(CTOPPRM_BUILD_CLI)
@@ -54,6 +56,7 @@ add_library(ctopprm
   src/CTopPRM.cpp
   src/CTopPRMSettings.cpp
   # the stages every planner shares: sampling, roadmap, search, filtering
+  src/pipeline/RandomSource.cpp
   src/pipeline/SeededSampler.cpp
   src/pipeline/NeighbourIndex.cpp
   src/pipeline/Roadmap.cpp
@@ -79,7 +82,7 @@ add_library(ctopprm
 add_library(ctopprm::ctopprm ALIAS ctopprm)
 target_include_directories(ctopprm
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${PCG_INCLUDE_DIR})
 target_link_libraries(ctopprm PUBLIC ompl::ompl Eigen3::Eigen PRIVATE Boost::graph nanoflann::nanoflann)
 target_compile_options(ctopprm PRIVATE ${warnings})
 set_target_properties(ctopprm PROPERTIES EXPORT_NAME ctopprm POSITION_INDEPENDENT_CODE ON)

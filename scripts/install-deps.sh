@@ -7,7 +7,7 @@ packages=(
   build-essential cmake git pkg-config clang-format
   libompl-dev libboost-graph-dev libboost-filesystem-dev libboost-system-dev
   libboost-serialization-dev libboost-program-options-dev
-  libeigen3-dev libfcl-dev libnanoflann-dev
+  libeigen3-dev libfcl-dev libnanoflann-dev libpcg-cpp-dev
   libyaml-cpp-dev nlohmann-json3-dev libassimp-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   librsvg2-bin ompl-demos sqlite3 python3-matplotlib

@@ -384,28 +384,6 @@ TEST(CTopPRM, PlansInSE2WithALambdaValidityChecker)
     bounds.setLow(1, 0);
     bounds.setHigh(1, 6);
     space->setBounds(bounds);
-    og::SimpleSetup ss(space);
-    ss.setStateValidityChecker([&ss](const ob::State *s) {
-        const auto *se2 = s->as<ob::SE2StateSpace::StateType>();
-        const bool inBlock = se2->getX() >= 3 && se2->getX() <= 7 && se2->getY() >= 2 && se2->getY() <= 4;
-        return ss.getSpaceInformation()->satisfiesBounds(s) && !inBlock;
-    });
-    ss.getSpaceInformation()->setStateValidityCheckingResolution(0.002);
-    ob::ScopedState<ob::SE2StateSpace> start(space), goal(space);
-    start->setXY(0.5, 3);
-    start->setYaw(0);
-    goal->setXY(9.5, 3);
-    goal->setYaw(1.0);
-    ss.setStartAndGoalStates(start, goal);
-    auto planner = std::make_shared<CTopPRM>(ss.getSpaceInformation());
-    planner->params().setParam("seed", "3");
-    planner->params().setParam("samples", "300");
-    ss.setPlanner(planner);
-    ASSERT_EQ(ss.solve(10.0), ob::PlannerStatus::EXACT_SOLUTION);
-    const auto paths = solutions(ss);
-    ASSERT_EQ(paths.size(), 2u);
-    for (const auto &p : paths)
-        EXPECT_TRUE(p.check());
     // One above the block, one below: the mean height of their interior states.
     auto above = [](const og::PathGeometric &p) {
         double y = 0;
@@ -413,7 +391,40 @@ TEST(CTopPRM, PlansInSE2WithALambdaValidityChecker)
             y += p.getState(static_cast<unsigned int>(i))->as<ob::SE2StateSpace::StateType>()->getY();
         return y / static_cast<double>(p.getStateCount() - 2) > 3;
     };
-    EXPECT_NE(above(paths[0]), above(paths[1]));
+    unsigned int moreThanTwo = 0;
+    for (const char *seed : {"1", "2", "3", "4", "5", "6", "7", "8", "9", "10"})
+    {
+        SCOPED_TRACE(std::string("seed ") + seed);
+        og::SimpleSetup ss(space);
+        ss.setStateValidityChecker([&ss](const ob::State *s) {
+            const auto *se2 = s->as<ob::SE2StateSpace::StateType>();
+            const bool inBlock = se2->getX() >= 3 && se2->getX() <= 7 && se2->getY() >= 2 && se2->getY() <= 4;
+            return ss.getSpaceInformation()->satisfiesBounds(s) && !inBlock;
+        });
+        ss.getSpaceInformation()->setStateValidityCheckingResolution(0.002);
+        ob::ScopedState<ob::SE2StateSpace> start(space), goal(space);
+        start->setXY(0.5, 3);
+        start->setYaw(0);
+        goal->setXY(9.5, 3);
+        goal->setYaw(1.0);
+        ss.setStartAndGoalStates(start, goal);
+        auto planner = std::make_shared<CTopPRM>(ss.getSpaceInformation());
+        planner->params().setParam("seed", seed);
+        planner->params().setParam("samples", "300");
+        ss.setPlanner(planner);
+        ASSERT_EQ(ss.solve(10.0), ob::PlannerStatus::EXACT_SOLUTION);
+        const auto paths = solutions(ss);
+        ASSERT_GE(paths.size(), 2u);
+        for (const auto &p : paths)
+            EXPECT_TRUE(p.check());
+        EXPECT_TRUE(std::any_of(paths.begin(), paths.end(), above));
+        EXPECT_TRUE(std::any_of(paths.begin(), paths.end(), [&](const og::PathGeometric &p) { return !above(p); }));
+        if (paths.size() > 2)
+            ++moreThanTwo;
+    }
+    // UVD keeps apart some paths of one class: one that hugs the block's
+    // face has no visible matching to a straighter one (3 of seeds 1..30).
+    EXPECT_LE(moreThanTwo, 1u);
 }
 
 namespace

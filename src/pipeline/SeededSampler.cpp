@@ -193,8 +193,7 @@ namespace ctopprm
         default: // SO(3); supported() admits nothing else
         {
             auto *q = out->as<ompl::base::SO3StateSpace::StateType>();
-            double value[4];
-            rng_.quaternion(value);
+            const auto value = rng_.quaternion();
             q->x = value[0];
             q->y = value[1];
             q->z = value[2];

@@ -1,10 +1,10 @@
 #pragma once
 
 #include "pipeline/PeriodicCheck.h"
+#include "pipeline/RandomSource.h"
 
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/StateSampler.h>
-#include <ompl/util/RandomNumbers.h>
 
 #include <memory>
 #include <optional>
@@ -67,7 +67,7 @@ namespace ctopprm
         };
 
         ompl::base::SpaceInformationPtr si_;
-        ompl::RNG rng_;
+        RandomSource rng_;
         bool repeatable_;
         ompl::base::StateSamplerPtr fallback_;
         std::optional<Ellipsoid> ellipsoid_;
