@@ -14,16 +14,28 @@
 
 namespace ctopprm
 {
+    class NeighbourIndex::KdForest
+    {
+    public:
+        virtual ~KdForest() = default;
+        virtual void add(const double *values) = 0;
+        virtual void reserve(std::size_t count) = 0;
+        virtual void nearestK(std::size_t v, std::size_t k, std::vector<Vertex> &out) = 0;
+    };
+
     /// Full trees of `chunk` points each and one tree of the rest, rebuilt
     /// before a query when points were added: no build takes longer than one
     /// of `chunk` points (under a ms), so the termination condition is never
     /// kept waiting, where one tree of every point would be rebuilt whole.
-    class NeighbourIndex::KdForest
+    /// \p Dim is the dimension when known at compile time (nanoflann's
+    /// distances unrolled: a third of the windows' neighbour searches), -1
+    /// otherwise; either finds the same neighbours.
+    template <int Dim> class NeighbourIndex::KdForestOf : public NeighbourIndex::KdForest
     {
     public:
-        explicit KdForest(unsigned int dimension) : dimension_(dimension) {}
+        explicit KdForestOf(unsigned int dimension) : dimension_(dimension) {}
 
-        void add(const double *values)
+        void add(const double *values) override
         {
             coordinates_.insert(coordinates_.end(), values, values + dimension_);
             if (size() - tailBegin_ < chunk)
@@ -35,9 +47,9 @@ namespace ctopprm
             tailBegin_ += chunk;
         }
 
-        void reserve(std::size_t count) { reserveMore(coordinates_, count * dimension_); }
+        void reserve(std::size_t count) override { reserveMore(coordinates_, count * dimension_); }
 
-        void nearestK(std::size_t v, std::size_t k, std::vector<Vertex> &out)
+        void nearestK(std::size_t v, std::size_t k, std::vector<Vertex> &out) override
         {
             if (!tail_ && size() > tailBegin_)
                 tail_ = std::make_unique<Tree>(coordinates_, dimension_, tailBegin_, size() - tailBegin_);
@@ -76,7 +88,7 @@ namespace ctopprm
         };
 
         using KdTree =
-            nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Points>, Points, -1, std::size_t>;
+            nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Points>, Points, Dim, std::size_t>;
 
         struct Tree
         {
@@ -117,7 +129,13 @@ namespace ctopprm
         const auto &space = *roadmap.spaceInformation()->getStateSpace();
         if (typeid(space) == typeid(ompl::base::RealVectorStateSpace))
         {
-            kd_ = std::make_unique<KdForest>(space.getDimension());
+            const unsigned int dimension = space.getDimension();
+            if (dimension == 2)
+                kd_ = std::make_unique<KdForestOf<2>>(dimension);
+            else if (dimension == 3)
+                kd_ = std::make_unique<KdForestOf<3>>(dimension);
+            else
+                kd_ = std::make_unique<KdForestOf<-1>>(dimension);
             return;
         }
         gnat_ = std::make_unique<ompl::NearestNeighborsGNATNoThreadSafety<Vertex>>();

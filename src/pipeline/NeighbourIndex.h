@@ -34,6 +34,7 @@ namespace ctopprm
 
     private:
         class KdForest;
+        template <int Dim> class KdForestOf;
 
         const Roadmap &roadmap_;
         Vertex added_{0};
