@@ -9,16 +9,17 @@ namespace ctopprm
 {
     /// Whether \p ptc has fired, asked every so many calls. Asking costs a
     /// clock read or more (30 ns on the project's machine, a fifth of a bridge
-    /// test), so a loop of cheap steps asks every few dozen microseconds: the
-    /// number of calls between questions doubles, up to \p longestPeriod,
-    /// while they come sooner than that, and shrinks at once in proportion
-    /// when they come later, so after a slow step (a user's expensive
-    /// checker) the next question comes at most \p longestPeriod calls on.
+    /// test), so a loop of cheap steps asks every \p longestPeriod calls, as
+    /// long as the questions come within 40 us of each other. When they come
+    /// later (a user's expensive checker), the period shrinks in proportion
+    /// at once, down to every call, and doubles back while they come within
+    /// 10 us: after a slow step the next question comes at most \p
+    /// longestPeriod calls on, and then after each slow step.
     class PeriodicCheck
     {
     public:
         PeriodicCheck(const ompl::base::PlannerTerminationCondition &ptc, unsigned int longestPeriod)
-            : ptc_(ptc), longestPeriod_(longestPeriod), lastAsked_(Clock::now())
+            : ptc_(ptc), longestPeriod_(longestPeriod), period_(longestPeriod)
         {}
         bool fired()
         {
@@ -26,12 +27,16 @@ namespace ctopprm
                 return fired_;
             calls_ = 0;
             const auto now = Clock::now();
-            const auto since = now - lastAsked_;
+            if (asked_)
+            {
+                const auto since = now - lastAsked_;
+                if (since < soonest)
+                    period_ = std::min(2 * period_, longestPeriod_);
+                else if (since > latest)
+                    period_ = std::max(1u, static_cast<unsigned int>(period_ * soonest.count() / since.count()));
+            }
+            asked_ = true;
             lastAsked_ = now;
-            if (since < soonest)
-                period_ = std::min(2 * period_, longestPeriod_);
-            else if (since > latest)
-                period_ = std::max(1u, static_cast<unsigned int>(period_ * soonest.count() / since.count()));
             fired_ = ptc_;
             return fired_;
         }
@@ -43,9 +48,10 @@ namespace ctopprm
 
         const ompl::base::PlannerTerminationCondition &ptc_;
         unsigned int longestPeriod_;
-        Clock::time_point lastAsked_;
-        unsigned int period_{1};
+        unsigned int period_;
         unsigned int calls_{0};
+        Clock::time_point lastAsked_;
+        bool asked_{false};
         bool fired_{false};
     };
 } // namespace ctopprm

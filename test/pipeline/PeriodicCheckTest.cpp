@@ -18,11 +18,13 @@ namespace
     }
 } // namespace
 
-TEST(PeriodicCheck, AsksAtTheFirstCallAndNeverAgainOnceFired)
+TEST(PeriodicCheck, AsksAtItsLongestPeriodFirstAndNeverAgainOnceFired)
 {
     int asked = 0;
     const ompl::base::PlannerTerminationCondition ptc([&] { return ++asked > 0; });
     PeriodicCheck stop(ptc, 32);
+    for (int i = 1; i < 32; ++i)
+        EXPECT_FALSE(stop.fired());
     EXPECT_TRUE(stop.fired());
     EXPECT_TRUE(stop.fired());
     EXPECT_EQ(asked, 1);
