@@ -22,7 +22,8 @@ namespace ctopprm
         const auto &si = *graph.spaceInformation();
         ompl::base::State *q = si.allocState();
         auto budget = static_cast<unsigned long long>(wanted - std::min(wanted, *used)) * settings_.samplingAttempts;
-        PeriodicCheck stop(context.ptc, 32);
+        // Each draw is followed by an insertion far dearer than a question.
+        PeriodicCheck stop(context.ptc, 1);
         for (unsigned int i = *used; i < wanted && sampleValid(context.sampler, si, q, budget, stop); ++i)
             insertUsefulCycleSample(graph, q, context.uvdResolution, context.ptc, context.statistics);
         si.freeState(q);

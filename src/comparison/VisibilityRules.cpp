@@ -107,7 +107,8 @@ namespace ctopprm
         ompl::base::State *q = si.allocState();
         unsigned int used = 0;
         bool connected = false;
-        PeriodicCheck stop(ptc, 32);
+        // Each draw is followed by an insertion far dearer than a question.
+        PeriodicCheck stop(ptc, 1);
         for (unsigned int batch = firstBatch; !stop.fired(); batch = nextBatch)
         {
             auto budget = static_cast<unsigned long long>(batch) * attempts;
