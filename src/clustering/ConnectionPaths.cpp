@@ -30,7 +30,16 @@ namespace ctopprm
         const auto found = paths_.find(vertices);
         if (found != paths_.end())
             return found->second;
-        const auto raw = pathThrough(vertices);
+        return shortened(vertices, pathThrough(vertices), ptc);
+    }
+
+    std::shared_ptr<const ompl::geometric::PathGeometric>
+    ConnectionPaths::shortened(const std::vector<Vertex> &vertices, const ompl::geometric::PathGeometric &raw,
+                               const ompl::base::PlannerTerminationCondition &ptc)
+    {
+        const auto found = paths_.find(vertices);
+        if (found != paths_.end())
+            return found->second;
         auto result = std::make_shared<const ompl::geometric::PathGeometric>(shortenPath(raw, uvdResolution_, ptc));
         // An interrupted shortening is valid but unfinished: do not remember it.
         if (!ptc)
@@ -64,16 +73,17 @@ namespace ctopprm
         // deformable as they are: no shortening needed (a third of the
         // clustering's motion checks on the windows maps; docs/benchmarks.md,
         // "Connections deformable before shortening").
-        const auto freeAsTheyAre =
-            uvdEqualFractionsFree(pathThrough(key.first), pathThrough(key.second), uvdResolution_, ptc);
+        const auto rawFirst = pathThrough(key.first);
+        const auto rawSecond = pathThrough(key.second);
+        const auto freeAsTheyAre = uvdEqualFractionsFree(rawFirst, rawSecond, uvdResolution_, ptc);
         statistics_.add(Statistic::uvdChecks, 1);
         if (freeAsTheyAre == true && !ptc)
         {
             deformable_.emplace(std::move(key), true);
             return true;
         }
-        const auto first = shortened(key.first, ptc);
-        const auto second = shortened(key.second, ptc);
+        const auto first = shortened(key.first, rawFirst, ptc);
+        const auto second = shortened(key.second, rawSecond, ptc);
         const auto answer = uvdDeformable(*first, *second, uvdResolution_, ptc);
         statistics_.add(Statistic::uvdChecks, 1);
         // A shortening cut short by ptc gives paths that are not the connection's: forget both.

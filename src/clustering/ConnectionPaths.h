@@ -54,6 +54,10 @@ namespace ctopprm
         /// The path through \p vertices, shortened, from the cache when it is there.
         std::shared_ptr<const ompl::geometric::PathGeometric>
         shortened(const std::vector<Vertex> &vertices, const ompl::base::PlannerTerminationCondition &ptc);
+        /// The same, given that path (\p raw) when it is built already.
+        std::shared_ptr<const ompl::geometric::PathGeometric>
+        shortened(const std::vector<Vertex> &vertices, const ompl::geometric::PathGeometric &raw,
+                  const ompl::base::PlannerTerminationCondition &ptc);
 
         const Roadmap &roadmap_;
         double uvdResolution_;
