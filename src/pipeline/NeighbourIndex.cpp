@@ -28,8 +28,9 @@ namespace ctopprm
     /// of `chunk` points (under a ms), so the termination condition is never
     /// kept waiting, where one tree of every point would be rebuilt whole.
     /// \p Dim is the dimension when known at compile time (nanoflann's
-    /// distances unrolled: a third of the windows' neighbour searches), -1
-    /// otherwise; either finds the same neighbours.
+    /// distances unrolled: the roadmap stage 3 % faster on the windows and
+    /// the building, docs/benchmarks.md "Session 9"), -1 otherwise; either
+    /// finds the same neighbours.
     template <int Dim> class NeighbourIndex::KdForestOf : public NeighbourIndex::KdForest
     {
     public:
