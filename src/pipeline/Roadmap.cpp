@@ -33,7 +33,11 @@ namespace ctopprm
 
     Vertex Roadmap::addVertex(const ompl::base::State *state)
     {
-        return boost::add_vertex(RoadmapVertex{si_->cloneState(state)}, graph_);
+        const Vertex v = boost::add_vertex(RoadmapVertex{si_->cloneState(state)}, graph_);
+        // A list that grew from empty to a vertex's degree reallocated about
+        // log2(degree) times.
+        graph_.m_vertices[v].m_out_edges.reserve(expectedDegree_);
+        return v;
     }
 
     void Roadmap::reserve(std::size_t vertices, std::size_t edges)
@@ -42,6 +46,8 @@ namespace ctopprm
         // vertex and edge vectors of its vecS graphs.
         reserveMore(graph_.m_vertices, vertices);
         reserveMore(graph_.m_edges, edges);
+        if (vertices > 0)
+            expectedDegree_ = 2 * edges / vertices;
     }
 
     void Roadmap::addEdge(Vertex u, Vertex v)

@@ -50,7 +50,8 @@ namespace ctopprm
         /// them never moves the vertex or edge list: a move of a large roadmap
         /// in the middle of sampling or joining is a pause of many ms (131,000
         /// vertices: 15 ms, most of it page faults) that no termination
-        /// condition can cut.
+        /// condition can cut. Each vertex added from then on has room for the
+        /// mean degree they make (2 edges / vertices).
         void reserve(std::size_t vertices, std::size_t edges);
         /// Adds an edge of the state-space length of u-v; the caller has checked the motion.
         void addEdge(Vertex u, Vertex v);
@@ -66,6 +67,7 @@ namespace ctopprm
     private:
         ompl::base::SpaceInformationPtr si_;
         RoadmapGraph graph_;
+        std::size_t expectedDegree_{0}; ///< of a vertex added, from the last reserve()
         Vertex start_;
         Vertex goal_;
     };
