@@ -180,12 +180,12 @@ namespace ctopprm
         {
             const std::size_t a = graphPath.vertices[i];
             const std::size_t b = graphPath.vertices[i + 1];
-            auto piece = *g[boost::edge(a, b, g).first].path;
-            if (a > b)
-                piece.reverse();
+            // An edge's path runs from its lower vertex; read backwards, not reversed in a copy.
+            const auto &piece = *g[boost::edge(a, b, g).first].path;
+            const unsigned int count = piece.getStateCount();
             // The pieces meet at a vertex: keep one copy of it.
-            for (unsigned int s = result.getStateCount() == 0 ? 0 : 1; s < piece.getStateCount(); ++s)
-                result.append(piece.getState(s));
+            for (unsigned int s = result.getStateCount() == 0 ? 0 : 1; s < count; ++s)
+                result.append(piece.getState(a > b ? count - 1 - s : s));
         }
         return result;
     }
