@@ -37,6 +37,7 @@ add_executable(ctopprm_scene_tests
   scene/CollisionBackendsTest.cpp
   scene/PrimitiveDistanceTest.cpp
   scene/MotionValidatorsTest.cpp
+  scene/SceneSetupTest.cpp
   scene/GateLabellerTest.cpp
   scene/LossFunnelTest.cpp
   scene/PaperScenesTest.cpp

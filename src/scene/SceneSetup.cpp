@@ -5,13 +5,64 @@
 #include <ctopprm/scene/SceneValidityChecker.h>
 #include <ctopprm/scene/SweptSphereMotionValidator.h>
 
+#include "scene/PrimitiveDistance.h"
+
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
+
+#include <algorithm>
+#include <limits>
+#include <type_traits>
+#include <utility>
 
 namespace ctopprm::scene
 {
     namespace
     {
+        /// The lowest and highest z of \p obstacle.
+        std::pair<double, double> heightRange(const Obstacle &obstacle)
+        {
+            return std::visit(
+                [](const auto &shape) {
+                    if constexpr (std::is_same_v<std::decay_t<decltype(shape)>, Mesh>)
+                    {
+                        // Nothing to measure: kept, as if it spanned every height.
+                        if (shape.vertices.empty())
+                            return std::make_pair(-std::numeric_limits<double>::infinity(),
+                                                  std::numeric_limits<double>::infinity());
+                        auto [low, high] = std::minmax_element(
+                            shape.vertices.begin(), shape.vertices.end(),
+                            [](const Eigen::Vector3d &a, const Eigen::Vector3d &b) { return a.z() < b.z(); });
+                        return std::make_pair(low->z(), high->z());
+                    }
+                    else
+                    {
+                        const AlignedBox b = bounds(shape);
+                        return std::make_pair(b.min.z(), b.max.z());
+                    }
+                },
+                obstacle);
+        }
+
+        /// The obstacles a planar robot's sphere can meet: those that reach
+        /// into the slab of the plane height +- the radius (and a micrometre,
+        /// so an obstacle left out is farther than the radius from every
+        /// state by more than any rounding).
+        std::vector<Obstacle> obstaclesInReach(const Scene &scene)
+        {
+            constexpr double margin = 1e-6;
+            const double low = scene.planeHeight - scene.robotRadius - margin;
+            const double high = scene.planeHeight + scene.robotRadius + margin;
+            std::vector<Obstacle> result;
+            for (const auto &o : scene.obstacles)
+            {
+                const auto [bottom, top] = heightRange(o);
+                if (top >= low && bottom <= high)
+                    result.push_back(o);
+            }
+            return result;
+        }
+
         void setPoint(const Scene &scene, const Eigen::Vector3d &p, ompl::base::State *state)
         {
             auto *v = state->as<ompl::base::RealVectorStateSpace::StateType>();
@@ -35,16 +86,20 @@ namespace ctopprm::scene
 
         SceneSpace result;
         result.world = std::make_shared<CollisionWorld>(scene.obstacles, backend);
+        // A planar robot never leaves its plane: the checks ask only the
+        // obstacles it can reach, with the same verdicts.
+        const auto reachable =
+            scene.planar ? std::make_shared<CollisionWorld>(obstaclesInReach(scene), backend) : result.world;
         result.position = scene.robotPosition();
         result.si = std::make_shared<ompl::base::SpaceInformation>(space);
-        result.si->setStateValidityChecker(
-            std::make_shared<SceneValidityChecker>(result.si, result.world, scene.robotRadius, result.position));
+        result.si->setStateValidityChecker(std::make_shared<SceneValidityChecker>(
+            result.si, result.world, scene.robotRadius, result.position, reachable));
         if (motionCheck == MotionCheck::SweptSphere)
-            result.si->setMotionValidator(std::make_shared<SweptSphereMotionValidator>(
-                result.si, result.world, scene.robotRadius, result.position));
+            result.si->setMotionValidator(
+                std::make_shared<SweptSphereMotionValidator>(result.si, reachable, scene.robotRadius, result.position));
         else
             result.si->setMotionValidator(std::make_shared<ResolutionMotionValidator>(
-                result.si, result.world, scene.robotRadius, result.position, scene.resolution,
+                result.si, reachable, scene.robotRadius, result.position, scene.resolution,
                 motionCheck == MotionCheck::Discrete ? ResolutionMotionValidator::Inflation::Exact
                                                      : ResolutionMotionValidator::Inflation::None));
         result.si->setup();

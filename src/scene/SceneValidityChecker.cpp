@@ -13,15 +13,19 @@ namespace ctopprm::scene
 
     SceneValidityChecker::SceneValidityChecker(const ompl::base::SpaceInformationPtr &si,
                                                std::shared_ptr<const CollisionWorld> world, double robotRadius,
-                                               RobotPosition position)
-        : ompl::base::StateValidityChecker(si), world_(std::move(world)), robotRadius_(robotRadius), position_(position)
+                                               RobotPosition position, std::shared_ptr<const CollisionWorld> reachable)
+        : ompl::base::StateValidityChecker(si)
+        , world_(std::move(world))
+        , reachable_(reachable ? std::move(reachable) : world_)
+        , robotRadius_(robotRadius)
+        , position_(position)
     {
         specs_.clearanceComputationType = ompl::base::StateValidityCheckerSpecs::EXACT;
     }
 
     bool SceneValidityChecker::isValid(const ompl::base::State *state) const
     {
-        return si_->satisfiesBounds(state) && world_->sphereFree(position_(state), robotRadius_);
+        return si_->satisfiesBounds(state) && reachable_->sphereFree(position_(state), robotRadius_);
     }
 
     double SceneValidityChecker::clearance(const ompl::base::State *state) const

@@ -20,6 +20,11 @@ namespace ctopprm::scene
     /// A scene's planning space, with the collision world behind it.
     struct SceneSpace
     {
+        /// Every obstacle of the scene: what the clearance measures. A planar
+        /// scene's validity and motion checks ask a world of the obstacles
+        /// that reach into the slab its robot's sphere sweeps (the plane
+        /// height +- the radius): the same verdicts, in fewer tests (windows
+        /// maps: a motion check 0.056 -> 0.031 us).
         std::shared_ptr<const CollisionWorld> world;
         RobotPosition position;
         ompl::base::SpaceInformationPtr si;

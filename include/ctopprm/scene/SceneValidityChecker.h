@@ -14,8 +14,13 @@ namespace ctopprm::scene
     class SceneValidityChecker : public ompl::base::StateValidityChecker
     {
     public:
+        /// With \p reachable, validity asks only its obstacles: those of \p
+        /// world the robot can come within its radius of (a planar robot's,
+        /// makeSceneSpace()), which gives the same verdicts in fewer tests;
+        /// the clearance is measured to every obstacle of \p world.
         SceneValidityChecker(const ompl::base::SpaceInformationPtr &si, std::shared_ptr<const CollisionWorld> world,
-                             double robotRadius, RobotPosition position);
+                             double robotRadius, RobotPosition position,
+                             std::shared_ptr<const CollisionWorld> reachable = nullptr);
 
         bool isValid(const ompl::base::State *state) const override;
 
@@ -24,6 +29,7 @@ namespace ctopprm::scene
 
     private:
         std::shared_ptr<const CollisionWorld> world_;
+        std::shared_ptr<const CollisionWorld> reachable_; ///< world_ when none was given
         double robotRadius_;
         RobotPosition position_;
     };
