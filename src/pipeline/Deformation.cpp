@@ -77,22 +77,35 @@ namespace ctopprm
                 ompl::base::State *between = si.allocState();
                 bool interrupted = false;
                 bool blocked = false;
-                // Coarse to fine from the chord's middle: its ends lie on the
-                // paths, and an obstacle between two classes is met near the
-                // middle (on the building this halved the points a blocked
-                // chord costs). The answer does not depend on the order.
                 const std::size_t points = pieces + 1;
-                forEachCoarseToFine(points, [&](std::size_t k) {
+                auto test = [&](std::size_t at) {
                     interrupted = stop_.fired();
-                    if (!interrupted)
-                    {
+                    if (interrupted)
+                        return false;
+                    si.getStateSpace()->interpolate(p, q, static_cast<double>(at) / static_cast<double>(pieces),
+                                                    between);
+                    blocked = !countedIsValid(si, between);
+                    if (blocked)
+                        lastBlocked_ = static_cast<double>(at) / static_cast<double>(pieces);
+                    return !blocked;
+                };
+                // First where the last blocked chord was blocked: the walk's
+                // next chords lie beside it, across the same obstacle (the
+                // building's filtering: half the points). Then coarse to fine
+                // from the chord's middle: its ends lie on the paths, and an
+                // obstacle between two classes is met near the middle (on the
+                // building this halved the points a blocked chord costs). The
+                // answer does not depend on the order.
+                const auto hint =
+                    lastBlocked_ < 0.0
+                        ? points
+                        : std::min(pieces,
+                                   static_cast<std::size_t>(std::lround(lastBlocked_ * static_cast<double>(pieces))));
+                if (hint == points || test(hint))
+                    forEachCoarseToFine(points, [&](std::size_t k) {
                         const std::size_t at = (k + points / 2) % points;
-                        si.getStateSpace()->interpolate(p, q, static_cast<double>(at) / static_cast<double>(pieces),
-                                                        between);
-                        blocked = !countedIsValid(si, between);
-                    }
-                    return !interrupted && !blocked;
-                });
+                        return at == hint || test(at);
+                    });
                 si.freeState(between);
                 if (interrupted)
                     return std::nullopt;
@@ -113,6 +126,7 @@ namespace ctopprm
             };
             std::array<Tested, 6> recent_{}; ///< the last off-diagonal answers, a ring
             std::size_t next_{0};
+            double lastBlocked_{-1.0}; ///< the fraction of the last blocked chord's invalid point; -1 before any
         };
 
         std::optional<bool> deformable(const ompl::geometric::PathGeometric &a, const ompl::geometric::PathGeometric &b,

@@ -1,5 +1,7 @@
 #include "pipeline/Deformation.h"
 
+#include "pipeline/CheckCounts.h"
+
 #include "TestWorlds.h"
 
 #include <gtest/gtest.h>
@@ -170,4 +172,25 @@ TEST(Deformation, APathAndACopyOfItAreOneClassWhateverItsPoints)
     ASSERT_FALSE(si->isValid(through.getState(1)));
     auto copy = through;
     EXPECT_EQ(uvdDeformable(through, copy, 0.05, never), true);
+}
+
+TEST(Deformation, ChordsBesideABlockedOneAreTestedFirstWhereItWasBlocked)
+{
+    // A thin wall a seventh of the way across the vertical chords between
+    // two parallel paths: the first blocked chord takes several points to
+    // find it (from the chord's middle), every later one a single point.
+    const auto si = planarWorld(5, 4, {{1.5, 1.3, 3.5, 1.5}});
+    const auto low = polyline(si, {{0.5, 1}, {4.5, 1}});
+    const auto high = polyline(si, {{0.5, 3.8}, {4.5, 3.8}});
+    const auto before = threadCheckCounts();
+    ASSERT_EQ(uvdEqualFractionsFree(low, high, 0.05, never), false);
+    const auto first = threadCheckCounts();
+    ASSERT_GT(first.states - before.states, 1u);
+    ASSERT_EQ(uvdDeformable(low, high, 0.05, never), false);
+    const auto after = threadCheckCounts();
+    const auto firstChordPoints = first.states - before.states;
+    // The walk tests its chords again from the start: its first blocked chord
+    // costs what the first pass's did at most, each further one a point.
+    EXPECT_LE(after.states - first.states, firstChordPoints + (after.motions - first.motions));
+    EXPECT_LT(after.states - first.states, 2 * firstChordPoints);
 }
