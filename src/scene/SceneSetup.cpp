@@ -45,12 +45,13 @@ namespace ctopprm::scene
         }
 
         /// The obstacles a planar robot's sphere can meet: those that reach
-        /// into the slab of the plane height +- the radius (and a micrometre,
-        /// so an obstacle left out is farther than the radius from every
-        /// state by more than any rounding).
+        /// into the slab of the plane height +- the radius, and a tenth of a
+        /// millimetre more, so an obstacle left out is farther than the
+        /// radius from every state by more than any rounding or tolerance of
+        /// the narrow phases (FCL's among them); a margin keeps more, never fewer.
         std::vector<Obstacle> obstaclesInReach(const Scene &scene)
         {
-            constexpr double margin = 1e-6;
+            constexpr double margin = 1e-4;
             const double low = scene.planeHeight - scene.robotRadius - margin;
             const double high = scene.planeHeight + scene.robotRadius + margin;
             std::vector<Obstacle> result;
