@@ -10,7 +10,6 @@
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
-#include <algorithm>
 #include <limits>
 #include <type_traits>
 #include <utility>
@@ -19,46 +18,52 @@ namespace ctopprm::scene
 {
     namespace
     {
-        /// The lowest and highest z of \p obstacle.
-        std::pair<double, double> heightRange(const Obstacle &obstacle)
+        /// The axis-aligned bounds of \p obstacle; a mesh without vertices
+        /// has nothing to measure and is given the whole space, so it is kept.
+        AlignedBox obstacleBounds(const Obstacle &obstacle)
         {
             return std::visit(
                 [](const auto &shape) {
                     if constexpr (std::is_same_v<std::decay_t<decltype(shape)>, Mesh>)
                     {
-                        // Nothing to measure: kept, as if it spanned every height.
+                        const double inf = std::numeric_limits<double>::infinity();
                         if (shape.vertices.empty())
-                            return std::make_pair(-std::numeric_limits<double>::infinity(),
-                                                  std::numeric_limits<double>::infinity());
-                        auto [low, high] = std::minmax_element(
-                            shape.vertices.begin(), shape.vertices.end(),
-                            [](const Eigen::Vector3d &a, const Eigen::Vector3d &b) { return a.z() < b.z(); });
-                        return std::make_pair(low->z(), high->z());
+                            return AlignedBox{Eigen::Vector3d::Constant(-inf), Eigen::Vector3d::Constant(inf)};
+                        AlignedBox box{shape.vertices.front(), shape.vertices.front()};
+                        for (const auto &v : shape.vertices)
+                        {
+                            box.min = box.min.cwiseMin(v);
+                            box.max = box.max.cwiseMax(v);
+                        }
+                        return box;
                     }
                     else
-                    {
-                        const AlignedBox b = bounds(shape);
-                        return std::make_pair(b.min.z(), b.max.z());
-                    }
+                        return bounds(shape);
                 },
                 obstacle);
         }
 
-        /// The obstacles a planar robot's sphere can meet: those that reach
-        /// into the slab of the plane height +- the radius, and a tenth of a
-        /// millimetre more, so an obstacle left out is farther than the
-        /// radius from every state by more than any rounding or tolerance of
-        /// the narrow phases (FCL's among them); a margin keeps more, never fewer.
+        /// The obstacles the robot's sphere can meet: those whose bounds meet
+        /// the box its centre keeps to (the scene's bounds; a planar robot's
+        /// plane height) grown by the radius, and by a tenth of a millimetre
+        /// more, so an obstacle left out is farther than the radius from every
+        /// state by more than any rounding or tolerance of the narrow phases
+        /// (FCL's among them); a margin keeps more, never fewer. A motion
+        /// between two states within the bounds stays within them.
         std::vector<Obstacle> obstaclesInReach(const Scene &scene)
         {
             constexpr double margin = 1e-4;
-            const double low = scene.planeHeight - scene.robotRadius - margin;
-            const double high = scene.planeHeight + scene.robotRadius + margin;
+            AlignedBox reach = scene.bounds;
+            if (scene.planar)
+                reach.min.z() = reach.max.z() = scene.planeHeight;
+            const Eigen::Vector3d grow = Eigen::Vector3d::Constant(scene.robotRadius + margin);
+            reach.min -= grow;
+            reach.max += grow;
             std::vector<Obstacle> result;
             for (const auto &o : scene.obstacles)
             {
-                const auto [bottom, top] = heightRange(o);
-                if (top >= low && bottom <= high)
+                const AlignedBox b = obstacleBounds(o);
+                if ((b.max.array() >= reach.min.array()).all() && (b.min.array() <= reach.max.array()).all())
                     result.push_back(o);
             }
             return result;
@@ -87,10 +92,12 @@ namespace ctopprm::scene
 
         SceneSpace result;
         result.world = std::make_shared<CollisionWorld>(scene.obstacles, backend);
-        // A planar robot never leaves its plane: the checks ask only the
-        // obstacles it can reach, with the same verdicts.
-        const auto reachable =
-            scene.planar ? std::make_shared<CollisionWorld>(obstaclesInReach(scene), backend) : result.world;
+        // The checks ask only the obstacles the robot can reach (a planar
+        // robot never leaves its plane), with the same verdicts.
+        auto inReach = obstaclesInReach(scene);
+        const auto reachable = inReach.size() == scene.obstacles.size()
+                                   ? result.world
+                                   : std::make_shared<CollisionWorld>(std::move(inReach), backend);
         result.position = scene.robotPosition();
         result.si = std::make_shared<ompl::base::SpaceInformation>(space);
         result.si->setStateValidityChecker(std::make_shared<SceneValidityChecker>(

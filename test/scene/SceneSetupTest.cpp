@@ -18,7 +18,9 @@ namespace
 {
     // A planar robot (radius 0.5) at z = 2 above a floor slab whose top is
     // 1.5 (touching the robot's sphere from below), under a ceiling at 4
-    // (out of its reach), with one post through its plane at x = 5.
+    // (out of its reach), with one post through its plane at x = 5, a wall
+    // beyond the bounds that the sphere touches at x = 10 and one beyond
+    // its reach.
     const char *planarScene = R"(
 name: slab
 space: planar
@@ -30,6 +32,8 @@ obstacles:
   - {type: box, min: [0, 0, 1.0], max: [3, 10, 1.5]}
   - {type: box, min: [0, 0, 4.0], max: [10, 10, 4.5]}
   - {type: cylinder, center: [5, 5], radius: 1, z: [0, 5]}
+  - {type: box, min: [10.5, 0, 0], max: [11, 10, 5]}
+  - {type: box, min: [12, 0, 0], max: [13, 10, 5]}
 queries:
   - {name: default, start: [8, 1], goal: [8, 9]}
 )";
@@ -41,7 +45,7 @@ queries:
     }
 } // namespace
 
-TEST(SceneSetup, PlanarChecksGiveTheVerdictsOfTheWholeWorld)
+TEST(SceneSetup, ChecksInReachGiveTheVerdictsOfTheWholeWorld)
 {
     const auto scene = parseScene(planarScene, "slab.yaml", ".");
     const auto space = makeSceneSpace(scene, MotionCheck::SweptSphere);
@@ -74,7 +78,7 @@ TEST(SceneSetup, PlanarChecksGiveTheVerdictsOfTheWholeWorld)
     space.si->freeState(b);
 }
 
-TEST(SceneSetup, PlanarRobotTouchingAnObstacleBelowItsPlaneCollides)
+TEST(SceneSetup, RobotTouchingAnObstacleAtTheEdgeOfItsReachCollides)
 {
     const auto scene = parseScene(planarScene, "slab.yaml", ".");
     const auto space = makeSceneSpace(scene, MotionCheck::SweptSphere);
@@ -83,10 +87,14 @@ TEST(SceneSetup, PlanarRobotTouchingAnObstacleBelowItsPlaneCollides)
     EXPECT_FALSE(space.si->isValid(s));
     set(s, 8, 5); // beside it: free
     EXPECT_TRUE(space.si->isValid(s));
+    set(s, 10, 5); // at the bounds, touching the wall beyond them
+    EXPECT_FALSE(space.si->isValid(s));
+    set(s, 9.9, 5);
+    EXPECT_TRUE(space.si->isValid(s));
     space.si->freeState(s);
 }
 
-TEST(SceneSetup, PlanarClearanceMeasuresObstaclesOutOfReach)
+TEST(SceneSetup, ClearanceMeasuresObstaclesOutOfReach)
 {
     const auto scene = parseScene(planarScene, "slab.yaml", ".");
     const auto space = makeSceneSpace(scene, MotionCheck::SweptSphere);

@@ -20,11 +20,12 @@ namespace ctopprm::scene
     /// A scene's planning space, with the collision world behind it.
     struct SceneSpace
     {
-        /// Every obstacle of the scene: what the clearance measures. A planar
-        /// scene's validity and motion checks ask a world of the obstacles
-        /// that reach into the slab its robot's sphere sweeps (the plane
-        /// height +- the radius): the same verdicts, in fewer tests (windows
-        /// maps: a motion check 0.056 -> 0.031 us).
+        /// Every obstacle of the scene: what the clearance measures. The
+        /// validity and motion checks ask a world of only the obstacles in
+        /// the robot's reach (the scene's bounds, a planar robot's plane,
+        /// grown by its radius): the same verdicts in fewer tests (the
+        /// windows maps, whose ground and wall pieces above and below the
+        /// windows are out of reach: a motion check 0.056 -> 0.031 us).
         std::shared_ptr<const CollisionWorld> world;
         RobotPosition position;
         ompl::base::SpaceInformationPtr si;

@@ -15,9 +15,9 @@ namespace ctopprm::scene
     {
     public:
         /// With \p reachable, validity asks only its obstacles: those of \p
-        /// world the robot can come within its radius of (a planar robot's,
-        /// makeSceneSpace()), which gives the same verdicts in fewer tests;
-        /// the clearance is measured to every obstacle of \p world.
+        /// world the robot can come within its radius of (makeSceneSpace()),
+        /// which gives the same verdicts in fewer tests; the clearance is
+        /// measured to every obstacle of \p world.
         SceneValidityChecker(const ompl::base::SpaceInformationPtr &si, std::shared_ptr<const CollisionWorld> world,
                              double robotRadius, RobotPosition position,
                              std::shared_ptr<const CollisionWorld> reachable = nullptr);
