@@ -30,7 +30,7 @@ namespace ctopprm
         const auto found = paths_.find(vertices);
         if (found != paths_.end())
             return found->second;
-        return shortened(vertices, pathThrough(vertices), ptc);
+        return shortenAndKeep(vertices, pathThrough(vertices), ptc);
     }
 
     std::shared_ptr<const ompl::geometric::PathGeometric>
@@ -40,6 +40,13 @@ namespace ctopprm
         const auto found = paths_.find(vertices);
         if (found != paths_.end())
             return found->second;
+        return shortenAndKeep(vertices, raw, ptc);
+    }
+
+    std::shared_ptr<const ompl::geometric::PathGeometric>
+    ConnectionPaths::shortenAndKeep(const std::vector<Vertex> &vertices, const ompl::geometric::PathGeometric &raw,
+                                    const ompl::base::PlannerTerminationCondition &ptc)
+    {
         auto result = std::make_shared<const ompl::geometric::PathGeometric>(shortenPath(raw, uvdResolution_, ptc));
         // An interrupted shortening is valid but unfinished: do not remember it.
         if (!ptc)

@@ -58,6 +58,10 @@ namespace ctopprm
         std::shared_ptr<const ompl::geometric::PathGeometric>
         shortened(const std::vector<Vertex> &vertices, const ompl::geometric::PathGeometric &raw,
                   const ompl::base::PlannerTerminationCondition &ptc);
+        /// \p raw (the path through \p vertices) shortened, and remembered unless ptc cut it short.
+        std::shared_ptr<const ompl::geometric::PathGeometric>
+        shortenAndKeep(const std::vector<Vertex> &vertices, const ompl::geometric::PathGeometric &raw,
+                       const ompl::base::PlannerTerminationCondition &ptc);
 
         const Roadmap &roadmap_;
         double uvdResolution_;
