@@ -1,5 +1,6 @@
 #include <ctopprm/scene/CollisionWorld.h>
 
+#include "scene/PrimitiveDistance.h"
 #include "scene/PrimitiveWorld.h"
 
 #include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
@@ -136,12 +137,7 @@ namespace ctopprm::scene
             const auto *mesh = std::get_if<Mesh>(&o);
             if (mesh == nullptr || !watertight(*mesh))
                 continue;
-            SolidMesh solid{{mesh->vertices.front(), mesh->vertices.front()}, {}};
-            for (const auto &v : mesh->vertices)
-            {
-                solid.bounds.min = solid.bounds.min.cwiseMin(v);
-                solid.bounds.max = solid.bounds.max.cwiseMax(v);
-            }
+            SolidMesh solid{bounds(*mesh), {}};
             for (const auto &t : mesh->triangles)
                 solid.triangles.push_back({mesh->vertices[static_cast<std::size_t>(t[0])],
                                            mesh->vertices[static_cast<std::size_t>(t[1])],

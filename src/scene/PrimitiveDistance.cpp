@@ -132,4 +132,16 @@ namespace ctopprm::scene
         const Eigen::Vector3d r = Eigen::Vector3d::Constant(sphere.radius);
         return {sphere.center - r, sphere.center + r};
     }
+
+    AlignedBox bounds(const Mesh &mesh)
+    {
+        const double inf = std::numeric_limits<double>::infinity();
+        AlignedBox box{Eigen::Vector3d::Constant(inf), Eigen::Vector3d::Constant(-inf)};
+        for (const auto &v : mesh.vertices)
+        {
+            box.min = box.min.cwiseMin(v);
+            box.max = box.max.cwiseMax(v);
+        }
+        return box;
+    }
 } // namespace ctopprm::scene

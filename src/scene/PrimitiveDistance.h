@@ -29,4 +29,6 @@ namespace ctopprm::scene
     AlignedBox bounds(const Box &box);
     AlignedBox bounds(const Cylinder &cylinder);
     AlignedBox bounds(const Sphere &sphere);
+    /// The bounds of a mesh's vertices; empty (min +infinity, max -infinity) without any.
+    AlignedBox bounds(const Mesh &mesh);
 } // namespace ctopprm::scene

@@ -10,46 +10,21 @@
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
-#include <limits>
-#include <type_traits>
 #include <utility>
+#include <variant>
 
 namespace ctopprm::scene
 {
     namespace
     {
-        /// The axis-aligned bounds of \p obstacle; a mesh without vertices
-        /// has nothing to measure and is given the whole space, so it is kept.
-        AlignedBox obstacleBounds(const Obstacle &obstacle)
-        {
-            return std::visit(
-                [](const auto &shape) {
-                    if constexpr (std::is_same_v<std::decay_t<decltype(shape)>, Mesh>)
-                    {
-                        const double inf = std::numeric_limits<double>::infinity();
-                        if (shape.vertices.empty())
-                            return AlignedBox{Eigen::Vector3d::Constant(-inf), Eigen::Vector3d::Constant(inf)};
-                        AlignedBox box{shape.vertices.front(), shape.vertices.front()};
-                        for (const auto &v : shape.vertices)
-                        {
-                            box.min = box.min.cwiseMin(v);
-                            box.max = box.max.cwiseMax(v);
-                        }
-                        return box;
-                    }
-                    else
-                        return bounds(shape);
-                },
-                obstacle);
-        }
-
         /// The obstacles the robot's sphere can meet: those whose bounds meet
         /// the box its centre keeps to (the scene's bounds; a planar robot's
         /// plane height) grown by the radius, and by a tenth of a millimetre
         /// more, so an obstacle left out is farther than the radius from every
         /// state by more than any rounding or tolerance of the narrow phases
         /// (FCL's among them); a margin keeps more, never fewer. A motion
-        /// between two states within the bounds stays within them.
+        /// between two states within the bounds stays within them. A mesh
+        /// without vertices has empty bounds: it meets nothing.
         std::vector<Obstacle> obstaclesInReach(const Scene &scene)
         {
             constexpr double margin = 1e-4;
@@ -62,7 +37,7 @@ namespace ctopprm::scene
             std::vector<Obstacle> result;
             for (const auto &o : scene.obstacles)
             {
-                const AlignedBox b = obstacleBounds(o);
+                const AlignedBox b = std::visit([](const auto &shape) { return bounds(shape); }, o);
                 if ((b.max.array() >= reach.min.array()).all() && (b.min.array() <= reach.max.array()).all())
                     result.push_back(o);
             }
