@@ -7,6 +7,7 @@
 #include "pipeline/CheckCounts.h"
 #include "pipeline/Deformation.h"
 #include "pipeline/PathFiltering.h"
+#include "pipeline/NeighbourIndex.h"
 #include "pipeline/PathGraph.h"
 #include "pipeline/Roadmap.h"
 #include "pipeline/SeededSampler.h"
@@ -144,6 +145,24 @@ namespace
         reportChecks(state, before);
     }
 
+    /// The roadmap's neighbour search alone: every vertex of the built
+    /// roadmap indexed, then each one's k nearest, as the roadmap's join asks.
+    void Neighbours(benchmark::State &state)
+    {
+        auto &s = stages(sceneName(state));
+        std::vector<Vertex> near;
+        for (auto _ : state)
+        {
+            NeighbourIndex index(*s.roadmap);
+            for (Vertex v = 0; v < s.roadmap->vertexCount(); ++v)
+                index.add(v);
+            for (Vertex v = 0; v < s.roadmap->vertexCount(); ++v)
+                index.nearestK(v, s.settings.neighbours + 1, near);
+            benchmark::DoNotOptimize(near.data());
+        }
+        state.counters["vertices"] = static_cast<double>(s.roadmap->vertexCount());
+    }
+
     void Clustering_(benchmark::State &state)
     {
         auto &s = stages(sceneName(state));
@@ -222,6 +241,7 @@ namespace
 } // namespace
 
 BENCHMARK(Roadmap_)->Name("Roadmap")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(Neighbours)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(Clustering_)->Name("Clustering")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(UVDCheck)->ArgsProduct({{0, 1}, {0, 1}})->Unit(benchmark::kMicrosecond);
 BENCHMARK(PathSearch_)->Name("PathSearch")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
