@@ -32,11 +32,12 @@ namespace ctopprm
                 , stop_(ptc, 32)
                 , p_(a.spaceInformation()->allocState())
                 , q_(a.spaceInformation()->allocState())
+                , between_(a.spaceInformation()->allocState())
             {}
             ~Chords()
             {
-                a_.spaceInformation()->freeState(p_);
-                a_.spaceInformation()->freeState(q_);
+                for (auto *state : {p_, q_, between_})
+                    a_.spaceInformation()->freeState(state);
             }
             Chords(const Chords &) = delete;
             Chords &operator=(const Chords &) = delete;
@@ -74,7 +75,6 @@ namespace ctopprm
                 if (countedCheckMotion(si, p, q))
                     return true;
                 const auto pieces = static_cast<std::size_t>(std::ceil(length / uvdResolution_));
-                ompl::base::State *between = si.allocState();
                 bool interrupted = false;
                 bool blocked = false;
                 const std::size_t points = pieces + 1;
@@ -83,8 +83,8 @@ namespace ctopprm
                     if (interrupted)
                         return false;
                     si.getStateSpace()->interpolate(p, q, static_cast<double>(at) / static_cast<double>(pieces),
-                                                    between);
-                    blocked = !countedIsValid(si, between);
+                                                    between_);
+                    blocked = !countedIsValid(si, between_);
                     if (blocked)
                         lastBlocked_ = static_cast<double>(at) / static_cast<double>(pieces);
                     return !blocked;
@@ -106,7 +106,6 @@ namespace ctopprm
                         const std::size_t at = (k + points / 2) % points;
                         return at == hint || test(at);
                     });
-                si.freeState(between);
                 if (interrupted)
                     return std::nullopt;
                 return !blocked;
@@ -118,6 +117,7 @@ namespace ctopprm
             PeriodicCheck stop_;
             ompl::base::State *p_; ///< the chord's ends, written for each test
             ompl::base::State *q_;
+            ompl::base::State *between_; ///< a point of a chord that is not a free motion
             struct Tested
             {
                 std::size_t i{std::numeric_limits<std::size_t>::max()};

@@ -5,6 +5,27 @@
 
 namespace ctopprm
 {
+    namespace
+    {
+        /// std::upper_bound(v.begin(), v.end(), x) - v.begin() for a sorted
+        /// \p v, searched from \p hint (< v.size()) on: the samples and
+        /// points are mostly asked for in increasing order, a few apart, so a
+        /// search starts where the last one ended.
+        template <typename T> std::size_t upperBoundFrom(const std::vector<T> &v, T x, std::size_t hint)
+        {
+            const auto at = [&](std::size_t i) { return v.begin() + static_cast<std::ptrdiff_t>(i); };
+            if (x < v[hint])
+                return static_cast<std::size_t>(std::upper_bound(v.begin(), at(hint), x) - v.begin());
+            const std::size_t stop = std::min(v.size(), hint + 4);
+            std::size_t after = hint;
+            while (after < stop && !(x < v[after]))
+                ++after;
+            if (after == stop && after < v.size())
+                after = static_cast<std::size_t>(std::upper_bound(at(after), v.end(), x) - v.begin());
+            return after;
+        }
+    } // namespace
+
     ArcLengthSamples::ArcLengthSamples(const ompl::geometric::PathGeometric &path, std::size_t count)
         : path_(path), cumulative_(path.getStateCount(), 0.0), count_(count)
     {
@@ -24,10 +45,12 @@ namespace ctopprm
             return;
         }
         const double at = cumulative_.back() * static_cast<double>(k) / static_cast<double>(count_ - 1);
-        // The segment [cumulative_[s], cumulative_[s + 1]] that holds it.
-        const auto after = std::upper_bound(cumulative_.begin(), cumulative_.end(), at);
+        // The segment [cumulative_[s], cumulative_[s + 1]] that holds it: the
+        // last s with cumulative_[s] <= at.
+        const std::size_t after = upperBoundFrom(cumulative_, at, segmentHint_);
         const auto segment = static_cast<std::size_t>(
-            std::clamp<std::ptrdiff_t>(after - cumulative_.begin() - 1, 0, static_cast<std::ptrdiff_t>(m) - 2));
+            std::clamp<std::ptrdiff_t>(static_cast<std::ptrdiff_t>(after) - 1, 0, static_cast<std::ptrdiff_t>(m) - 2));
+        segmentHint_ = segment;
         const double length = cumulative_[segment + 1] - cumulative_[segment];
         const double t = length > 0.0 ? std::clamp((at - cumulative_[segment]) / length, 0.0, 1.0) : 0.0;
         si->getStateSpace()->interpolate(path_.getState(static_cast<unsigned int>(segment)),
@@ -50,7 +73,8 @@ namespace ctopprm
 
     std::size_t DensePoints::vertexAt(std::size_t k) const
     {
-        return static_cast<std::size_t>(std::upper_bound(first_.begin(), first_.end(), k) - first_.begin()) - 1;
+        vertexHint_ = upperBoundFrom(first_, k, vertexHint_) - 1;
+        return vertexHint_;
     }
 
     void DensePoints::state(std::size_t k, ompl::base::State *out) const

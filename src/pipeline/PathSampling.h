@@ -17,7 +17,8 @@ namespace ctopprm
         ArcLengthSamples(const ompl::geometric::PathGeometric &path, std::size_t count);
 
         std::size_t size() const { return count_; }
-        /// Writes sample \p k (< size()) into \p out.
+        /// Writes sample \p k (< size()) into \p out. Not for concurrent
+        /// calls: each remembers where its search ended.
         void state(std::size_t k, ompl::base::State *out) const;
         const ompl::base::SpaceInformationPtr &spaceInformation() const { return path_.getSpaceInformation(); }
 
@@ -25,6 +26,7 @@ namespace ctopprm
         const ompl::geometric::PathGeometric &path_;
         std::vector<double> cumulative_; ///< arc length at each vertex
         std::size_t count_;
+        mutable std::size_t segmentHint_{0}; ///< the last sample's segment, where the next one's search starts
     };
 
     /// \p path with every segment split into pieces no longer than \p spacing,
@@ -46,11 +48,13 @@ namespace ctopprm
         void state(std::size_t k, ompl::base::State *out) const;
         /// The index among the points of the path's vertex \p vertex.
         std::size_t vertexPoint(std::size_t vertex) const { return first_[vertex]; }
-        /// The last vertex of the path at or before point \p k.
+        /// The last vertex of the path at or before point \p k. Not for
+        /// concurrent calls (nor state()): each remembers where its search ended.
         std::size_t vertexAt(std::size_t k) const;
 
     private:
         const ompl::geometric::PathGeometric &path_;
-        std::vector<std::size_t> first_; ///< the index of each vertex among the points
+        std::vector<std::size_t> first_;   ///< the index of each vertex among the points
+        mutable std::size_t vertexHint_{0}; ///< the last point's vertex, where the next one's search starts
     };
 } // namespace ctopprm
