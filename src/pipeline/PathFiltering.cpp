@@ -64,6 +64,22 @@ namespace ctopprm
                 swapStates(paths[beyond[k]], k < shortened.size() ? shortened[k] : beyondPaths[k]);
         }
 
+        /// distinctShortestFirst() tries the full UVD test (with its walk) on
+        /// this many of the kept paths nearest a candidate, and only the
+        /// chords of equal fractions (uvdEqualFractionsFree()) on the others.
+        ///
+        /// The first round needs only to drop the copies of a class before
+        /// the second tightens what is left and tests every pair in full: a
+        /// walk between two classes runs until it is stuck, a hundred chords
+        /// on the building, where a blocked chord of equal fractions is met
+        /// after a few, and nine in ten candidates of a class kept already are
+        /// deformable into the nearest kept path. With two walks the
+        /// building's filtering makes 40 % fewer checks and the classes found
+        /// are unchanged on 4,800 windows runs and within a standard error on
+        /// the poles and the building (docs/benchmarks.md, "Session 11").
+        constexpr std::size_t everyKept = std::numeric_limits<std::size_t>::max();
+        constexpr std::size_t firstRoundWalks = 2;
+
         struct Candidate
         {
             ompl::geometric::PathGeometric path;
@@ -122,7 +138,8 @@ namespace ctopprm
         /// and a check that fails costs chords, so on the poles this made 4
         /// of 5 UVD checks unnecessary (docs/benchmarks.md, "Nearest kept
         /// path first"). The paths kept do not depend on the order.
-        std::vector<std::size_t> distinctShortestFirst(std::vector<Candidate> &candidates, double uvdResolution,
+        std::vector<std::size_t> distinctShortestFirst(std::vector<Candidate> &candidates, std::size_t walkNearest,
+                                                       double uvdResolution,
                                                        const ompl::base::PlannerTerminationCondition &ptc,
                                                        PlannerStatistics &statistics)
         {
@@ -147,25 +164,29 @@ namespace ctopprm
                     if (!(candidate.earlier && candidates[kept[k]].earlier))
                         nearest.emplace_back(profileDistance(profile, keptProfiles[k]), k);
                 std::sort(nearest.begin(), nearest.end());
-                std::optional<std::size_t> sameClass;
-                for (const auto &[distance, k] : nearest)
+                std::optional<std::size_t> same;
+                for (std::size_t tried = 0; tried < nearest.size(); ++tried)
                 {
-                    const auto deformable = uvdDeformable(candidate.path, candidates[kept[k]].path, uvdResolution, ptc);
+                    const std::size_t k = nearest[tried].second;
+                    const auto &other = candidates[kept[k]].path;
+                    const auto deformable = tried < walkNearest
+                                                ? uvdDeformable(candidate.path, other, uvdResolution, ptc)
+                                                : uvdEqualFractionsFree(candidate.path, other, uvdResolution, ptc);
                     statistics.add(Statistic::uvdChecks, 1);
                     if (!deformable)
                         break;
                     if (*deformable)
                     {
-                        sameClass = k;
+                        same = k;
                         break;
                     }
                 }
                 if (ptc)
                     break;
-                if (sameClass)
+                if (same)
                 {
-                    auto &same = candidates[kept[*sameClass]];
-                    same.known = same.known || candidate.known;
+                    auto &keptSame = candidates[kept[*same]];
+                    keptSame.known = keptSame.known || candidate.known;
                 }
                 else
                 {
@@ -189,21 +210,32 @@ namespace ctopprm
         paths.erase(paths.begin() + static_cast<std::ptrdiff_t>(kept), paths.end());
     }
 
+    namespace
+    {
+        std::vector<ompl::geometric::PathGeometric> keepDistinctBy(std::vector<ompl::geometric::PathGeometric> paths,
+                                                                   std::size_t walkNearest, double uvdResolution,
+                                                                   const ompl::base::PlannerTerminationCondition &ptc,
+                                                                   PlannerStatistics &statistics)
+        {
+            std::vector<Candidate> candidates;
+            candidates.reserve(paths.size());
+            for (auto &p : paths)
+                addCandidate(candidates, p);
+            const auto keptIndices = distinctShortestFirst(candidates, walkNearest, uvdResolution, ptc, statistics);
+            std::vector<ompl::geometric::PathGeometric> kept;
+            kept.reserve(keptIndices.size());
+            for (const auto k : keptIndices)
+                appendMoved(kept, candidates[k].path);
+            return kept;
+        }
+    } // namespace
+
     std::vector<ompl::geometric::PathGeometric> keepDistinct(std::vector<ompl::geometric::PathGeometric> paths,
                                                              double uvdResolution,
                                                              const ompl::base::PlannerTerminationCondition &ptc,
                                                              PlannerStatistics &statistics)
     {
-        std::vector<Candidate> candidates;
-        candidates.reserve(paths.size());
-        for (auto &p : paths)
-            addCandidate(candidates, p);
-        const auto keptIndices = distinctShortestFirst(candidates, uvdResolution, ptc, statistics);
-        std::vector<ompl::geometric::PathGeometric> kept;
-        kept.reserve(keptIndices.size());
-        for (const auto k : keptIndices)
-            appendMoved(kept, candidates[k].path);
-        return kept;
+        return keepDistinctBy(std::move(paths), everyKept, uvdResolution, ptc, statistics);
     }
 
     std::vector<ompl::geometric::PathGeometric>
@@ -218,7 +250,7 @@ namespace ctopprm
             candidates.push_back({p, true, true});
         for (auto &p : found)
             addCandidate(candidates, p);
-        const auto merged = distinctShortestFirst(candidates, settings.uvdResolution, ptc, statistics);
+        const auto merged = distinctShortestFirst(candidates, everyKept, settings.uvdResolution, ptc, statistics);
         // Unfinished, the round adds nothing.
         if (ptc)
             return kept;
@@ -276,7 +308,8 @@ namespace ctopprm
             observe(PathStage::shortened, round, shortened);
             pruneLong(shortened, bound);
             observe(PathStage::pruned, round, shortened);
-            auto kept = keepDistinct(std::move(shortened), settings.uvdResolution, ptc, statistics);
+            auto kept = keepDistinctBy(std::move(shortened), round > 1 ? everyKept : firstRoundWalks,
+                                       settings.uvdResolution, ptc, statistics);
             // An interrupted second round may have lost classes the first one kept.
             if (ptc && round > 1)
                 return stoppedEarly();

@@ -32,14 +32,19 @@ namespace ctopprm
     /// forward pull (pullEach()), the second round tightens
     /// (tightenPath()) the classes it returns, and a path the prune would
     /// drop has its corners cut (the first round) or is tightened again (the
-    /// second) before it is judged. The result is sorted shortest first,
-    /// pairwise not UVD-deformable, and none is longer than kappaS x the
-    /// first. Its UVD checks are counted in \p statistics; \p observer, when
-    /// set, sees the paths after each step of each round.
+    /// second) before it is judged. The first round only drops the copies of
+    /// a class: a path is tested in full (uvdDeformable()) against the two
+    /// kept paths nearest it and by its chords of equal fractions
+    /// (uvdEqualFractionsFree()) against the others; the second tests every
+    /// pair in full. The result is sorted shortest first, pairwise not
+    /// UVD-deformable, and none is longer than kappaS x the first. Its UVD
+    /// checks are counted in \p statistics; \p observer, when set, sees the
+    /// paths after each step of each round.
     ///
     /// When \p ptc fires it returns the paths that had passed the filter so
-    /// far (distinct, sorted, none longer than kappaS x the first), possibly
-    /// none.
+    /// far (sorted, none longer than kappaS x the first), possibly none:
+    /// interrupted in the second round, the first round's, told apart by its
+    /// test only.
     std::vector<ompl::geometric::PathGeometric> filterPaths(std::vector<ompl::geometric::PathGeometric> paths,
                                                             const FilterSettings &settings,
                                                             const ompl::base::PlannerTerminationCondition &ptc,

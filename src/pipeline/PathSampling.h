@@ -54,7 +54,7 @@ namespace ctopprm
 
     private:
         const ompl::geometric::PathGeometric &path_;
-        std::vector<std::size_t> first_;   ///< the index of each vertex among the points
+        std::vector<std::size_t> first_;    ///< the index of each vertex among the points
         mutable std::size_t vertexHint_{0}; ///< the last point's vertex, where the next one's search starts
     };
 } // namespace ctopprm
