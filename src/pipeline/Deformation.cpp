@@ -129,18 +129,23 @@ namespace ctopprm
             double lastBlocked_{-1.0}; ///< the fraction of the last blocked chord's invalid point; -1 before any
         };
 
-        std::optional<bool> deformable(const ompl::geometric::PathGeometric &a, const ompl::geometric::PathGeometric &b,
-                                       double uvdResolution, bool walk,
+        std::optional<bool> deformable(const ompl::geometric::PathGeometric &pathA,
+                                       const ompl::geometric::PathGeometric &pathB, double uvdResolution, bool walk,
                                        const ompl::base::PlannerTerminationCondition &ptc)
         {
+            // Each path's arc lengths once: its length, the sample count and
+            // the band read them (a path's length is a pass over its states).
+            ArcLengthSamples samplesA(pathA, 2);
+            ArcLengthSamples samplesB(pathB, 2);
             // The greedy walk breaks ties by which path it advances: the longer
             // path always plays a, so the answer does not depend on the order.
-            if (b.length() > a.length())
-                return deformable(b, a, uvdResolution, walk, ptc);
-            const double longest = std::max(a.length(), b.length());
+            const bool swap = samplesB.length() > samplesA.length();
+            ArcLengthSamples &pa = swap ? samplesB : samplesA;
+            ArcLengthSamples &pb = swap ? samplesA : samplesB;
+            const double longest = pa.length();
             const auto n = std::max<std::size_t>(static_cast<std::size_t>(std::ceil(longest / uvdResolution)) + 1, 2);
-            const ArcLengthSamples pa(a, n);
-            const ArcLengthSamples pb(b, n);
+            pa.resize(n);
+            pb.resize(n);
             Chords chords(pa, pb, uvdResolution, ptc);
 
             std::optional<bool> allFree = true;
@@ -154,7 +159,7 @@ namespace ctopprm
             // A monotone walk from (0, 0) to (n-1, n-1): the diagonal step first,
             // then the step that brings the two back towards equal fractions.
             const auto band =
-                static_cast<std::size_t>(std::ceil(std::abs(a.length() - b.length()) / uvdResolution)) + 1;
+                static_cast<std::size_t>(std::ceil(std::abs(pa.length() - pb.length()) / uvdResolution)) + 1;
             std::size_t i = 0;
             std::size_t j = 0;
             while (i + 1 < n || j + 1 < n)

@@ -17,6 +17,10 @@ namespace ctopprm
         ArcLengthSamples(const ompl::geometric::PathGeometric &path, std::size_t count);
 
         std::size_t size() const { return count_; }
+        /// Sets the number of samples, \p count >= 2.
+        void resize(std::size_t count) { count_ = count; }
+        /// The path's length, summed as PathGeometric::length() sums it.
+        double length() const { return cumulative_.empty() ? 0.0 : cumulative_.back(); }
         /// Writes sample \p k (< size()) into \p out. Not for concurrent
         /// calls: each remembers where its search ended.
         void state(std::size_t k, ompl::base::State *out) const;
