@@ -72,9 +72,9 @@ namespace ctopprm
         /// the second tightens what is left and tests every pair in full: a
         /// walk between two classes runs until it is stuck, a hundred chords
         /// on the building, where a blocked chord of equal fractions is met
-        /// after a few, and nine in ten candidates of a class kept already are
-        /// deformable into the nearest kept path. With two walks the
-        /// building's filtering makes 40 % fewer checks and the classes found
+        /// after a few, and 97 % of the candidates deformable into a kept path
+        /// are deformable into one of the two nearest. With two walks the
+        /// building's filtering makes 44 % fewer checks and the classes found
         /// are unchanged on 4,800 windows runs and within a standard error on
         /// the poles and the building (docs/benchmarks.md, "Session 11").
         constexpr std::size_t everyKept = std::numeric_limits<std::size_t>::max();
