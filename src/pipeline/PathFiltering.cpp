@@ -128,16 +128,18 @@ namespace ctopprm
         }
 
         /// The candidates shortest first, each kept unless it is deformable
-        /// into one kept before it; a kept candidate becomes known when a
-        /// known one is deformable into it. Returns the indices of those kept,
-        /// shortest first. Once ptc fires it stops, with the candidates kept
-        /// so far.
+        /// into one kept before it (in full for the \p walkNearest kept
+        /// paths nearest it, by equal fractions for the others); a kept
+        /// candidate becomes known when a known one is deformable into it.
+        /// Returns the indices of those kept, shortest first. Once ptc fires
+        /// it stops, with the candidates kept so far.
         ///
         /// A candidate is tried against the kept paths nearest to it first
         /// (by their profiles): most candidates are of a class kept already,
         /// and a check that fails costs chords, so on the poles this made 4
         /// of 5 UVD checks unnecessary (docs/benchmarks.md, "Nearest kept
-        /// path first"). The paths kept do not depend on the order.
+        /// path first"). Which paths are kept depends on the order only
+        /// through which kept paths are the nearest \p walkNearest.
         std::vector<std::size_t> distinctShortestFirst(std::vector<Candidate> &candidates, std::size_t walkNearest,
                                                        double uvdResolution,
                                                        const ompl::base::PlannerTerminationCondition &ptc,

@@ -4,6 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <tuple>
+#include <vector>
+
 using namespace ctopprm;
 
 TEST(PathSampling, SamplesEvenlyByArcLengthAcrossCorners)
@@ -51,4 +55,63 @@ TEST(PathSampling, DensePointsOfAPathOfOneStateAreThatState)
     dense.state(0, s);
     EXPECT_EQ(test::xy(s), std::make_pair(2.0, 3.0));
     si->freeState(s);
+}
+
+TEST(PathSampling, SamplesAndPointsDoNotDependOnTheOrderTheyAreAskedIn)
+{
+    // Segments of very different lengths, a repeated vertex and enough
+    // vertices that a stride of samples skips many: a sample's segment is
+    // searched from the last one's, forwards or backwards.
+    const auto si = test::planarWorld(20, 20, {});
+    std::vector<std::pair<double, double>> corners{{0, 0}, {0.1, 0}, {0.1, 0}};
+    for (int i = 1; i <= 30; ++i)
+        corners.emplace_back(0.1 + 0.5 * i, i % 2 == 0 ? 0.0 : (i % 3 == 0 ? 3.0 : 0.2));
+    const auto path = test::polyline(si, corners);
+    const ArcLengthSamples samples(path, 97);
+    const DensePoints dense(path, 0.25);
+    auto inOrder = [&](std::vector<std::size_t> order) {
+        std::vector<std::pair<double, double>> sampled(samples.size());
+        std::vector<std::pair<double, double>> points(dense.size());
+        std::vector<std::size_t> vertices(dense.size());
+        auto *s = si->allocState();
+        for (const auto k : order)
+        {
+            if (k < samples.size())
+            {
+                samples.state(k, s);
+                sampled[k] = test::xy(s);
+            }
+            if (k < dense.size())
+            {
+                dense.state(k, s);
+                points[k] = test::xy(s);
+                vertices[k] = dense.vertexAt(k);
+            }
+        }
+        si->freeState(s);
+        return std::make_tuple(sampled, points, vertices);
+    };
+    const std::size_t n = std::max(samples.size(), dense.size());
+    std::vector<std::size_t> forwards(n);
+    for (std::size_t k = 0; k < n; ++k)
+        forwards[k] = k;
+    const std::vector<std::size_t> backwards(forwards.rbegin(), forwards.rend());
+    // Far jumps forwards and back, each index once.
+    std::vector<std::size_t> strided;
+    for (std::size_t step : {37u, 5u, 1u})
+        for (std::size_t k = 0; k < n; k += step)
+            if (std::find(strided.begin(), strided.end(), k) == strided.end())
+                strided.push_back(k);
+    const auto expected = inOrder(forwards);
+    EXPECT_EQ(inOrder(backwards), expected);
+    EXPECT_EQ(inOrder(strided), expected);
+    // The vertex of each point, as a search over every vertex finds it.
+    const auto &vertices = std::get<2>(expected);
+    for (std::size_t k = 0; k < dense.size(); ++k)
+    {
+        std::size_t v = 0;
+        while (v + 1 < path.getStateCount() && dense.vertexPoint(v + 1) <= k)
+            ++v;
+        EXPECT_EQ(vertices[k], v) << k;
+    }
 }
