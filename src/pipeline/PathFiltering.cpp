@@ -64,9 +64,9 @@ namespace ctopprm
                 swapStates(paths[beyond[k]], k < shortened.size() ? shortened[k] : beyondPaths[k]);
         }
 
-        /// distinctShortestFirst() tries the full UVD test (with its walk) on
-        /// this many of the kept paths nearest a candidate, and only the
-        /// chords of equal fractions (uvdEqualFractionsFree()) on the others.
+        /// The first filtering round tests in full (with the walk) this many
+        /// of the kept paths nearest a candidate, and only the chords of
+        /// equal fractions on the others.
         ///
         /// The first round needs only to drop the copies of a class before
         /// the second tightens what is left and tests every pair in full: a
@@ -77,7 +77,6 @@ namespace ctopprm
         /// building's filtering makes 44 % fewer checks and the classes found
         /// are unchanged on 4,800 windows runs and within a standard error on
         /// the poles and the building (docs/benchmarks.md, "Session 11").
-        constexpr std::size_t everyKept = std::numeric_limits<std::size_t>::max();
         constexpr std::size_t firstRoundWalks = 2;
 
         struct Candidate
@@ -212,32 +211,21 @@ namespace ctopprm
         paths.erase(paths.begin() + static_cast<std::ptrdiff_t>(kept), paths.end());
     }
 
-    namespace
-    {
-        std::vector<ompl::geometric::PathGeometric> keepDistinctBy(std::vector<ompl::geometric::PathGeometric> paths,
-                                                                   std::size_t walkNearest, double uvdResolution,
-                                                                   const ompl::base::PlannerTerminationCondition &ptc,
-                                                                   PlannerStatistics &statistics)
-        {
-            std::vector<Candidate> candidates;
-            candidates.reserve(paths.size());
-            for (auto &p : paths)
-                addCandidate(candidates, p);
-            const auto keptIndices = distinctShortestFirst(candidates, walkNearest, uvdResolution, ptc, statistics);
-            std::vector<ompl::geometric::PathGeometric> kept;
-            kept.reserve(keptIndices.size());
-            for (const auto k : keptIndices)
-                appendMoved(kept, candidates[k].path);
-            return kept;
-        }
-    } // namespace
-
     std::vector<ompl::geometric::PathGeometric> keepDistinct(std::vector<ompl::geometric::PathGeometric> paths,
                                                              double uvdResolution,
                                                              const ompl::base::PlannerTerminationCondition &ptc,
-                                                             PlannerStatistics &statistics)
+                                                             PlannerStatistics &statistics, std::size_t walkNearest)
     {
-        return keepDistinctBy(std::move(paths), everyKept, uvdResolution, ptc, statistics);
+        std::vector<Candidate> candidates;
+        candidates.reserve(paths.size());
+        for (auto &p : paths)
+            addCandidate(candidates, p);
+        const auto keptIndices = distinctShortestFirst(candidates, walkNearest, uvdResolution, ptc, statistics);
+        std::vector<ompl::geometric::PathGeometric> kept;
+        kept.reserve(keptIndices.size());
+        for (const auto k : keptIndices)
+            appendMoved(kept, candidates[k].path);
+        return kept;
     }
 
     std::vector<ompl::geometric::PathGeometric>
@@ -310,8 +298,8 @@ namespace ctopprm
             observe(PathStage::shortened, round, shortened);
             pruneLong(shortened, bound);
             observe(PathStage::pruned, round, shortened);
-            auto kept = keepDistinctBy(std::move(shortened), round > 1 ? everyKept : firstRoundWalks,
-                                       settings.uvdResolution, ptc, statistics);
+            auto kept = keepDistinct(std::move(shortened), settings.uvdResolution, ptc, statistics,
+                                     round > 1 ? everyKept : firstRoundWalks);
             // An interrupted second round may have lost classes the first one kept.
             if (ptc && round > 1)
                 return stoppedEarly();

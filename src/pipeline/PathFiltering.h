@@ -7,6 +7,7 @@
 #include <ompl/geometric/PathGeometric.h>
 
 #include <functional>
+#include <limits>
 #include <vector>
 
 namespace ctopprm
@@ -51,13 +52,19 @@ namespace ctopprm
                                                             PlannerStatistics &statistics,
                                                             const PathsObserver &observer = {});
 
+    /// keepDistinct() tests every kept path in full.
+    constexpr std::size_t everyKept = std::numeric_limits<std::size_t>::max();
+
     /// One class per path: keeps, shortest first, each path that is not
-    /// UVD-deformable into one already kept. When \p ptc fires, the paths
-    /// kept so far.
+    /// UVD-deformable into one already kept. A path is tested in full
+    /// (uvdDeformable()) against the \p walkNearest kept paths nearest it
+    /// and by its chords of equal fractions (uvdEqualFractionsFree()) against
+    /// the others. When \p ptc fires, the paths kept so far.
     std::vector<ompl::geometric::PathGeometric> keepDistinct(std::vector<ompl::geometric::PathGeometric> paths,
                                                              double uvdResolution,
                                                              const ompl::base::PlannerTerminationCondition &ptc,
-                                                             PlannerStatistics &statistics);
+                                                             PlannerStatistics &statistics,
+                                                             std::size_t walkNearest = everyKept);
 
     /// Anytime planning: the classes of \p kept (one path each, from earlier
     /// rounds) together with those of \p found (a later round's filterPaths()).
