@@ -103,6 +103,7 @@ add_library(ctopprm_scene
   src/scene/AabbTree.cpp
   src/scene/UniformGrid.cpp
   src/scene/PrimitiveDistance.cpp
+  src/scene/HullDistance.cpp
   src/scene/PrimitiveWorld.cpp
   src/scene/SceneSetup.cpp)
 add_library(ctopprm::scene ALIAS ctopprm_scene)

@@ -185,7 +185,8 @@ namespace
                  {std::pair{"roadmap", roadmapStage}, std::pair{"clustering", clusteringStage},
                   std::pair{"path_search", pathSearchStage}, std::pair{"filtering", filteringStage}})
                 j["stages_checks"][name] = {{"states", r.stats[stage.stateChecks]},
-                                            {"motions", r.stats[stage.motionChecks]}};
+                                            {"motions", r.stats[stage.motionChecks]},
+                                            {"hulls", r.stats[stage.hullChecks]}};
         return j;
     }
 

@@ -125,7 +125,7 @@ namespace
         return state.range(0) == 0 ? "windows-1-3-1" : "building";
     }
 
-    /// Reports the state and motion checks per iteration made since \p before.
+    /// Reports the state, motion and hull checks per iteration made since \p before.
     void reportChecks(benchmark::State &state, const CheckCounts &before)
     {
         const CheckCounts &now = threadCheckCounts();
@@ -133,6 +133,8 @@ namespace
             benchmark::Counter(static_cast<double>(now.states - before.states), benchmark::Counter::kAvgIterations);
         state.counters["motion checks"] =
             benchmark::Counter(static_cast<double>(now.motions - before.motions), benchmark::Counter::kAvgIterations);
+        state.counters["hull checks"] =
+            benchmark::Counter(static_cast<double>(now.hulls - before.hulls), benchmark::Counter::kAvgIterations);
     }
 
     void Roadmap_(benchmark::State &state)

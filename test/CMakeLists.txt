@@ -36,6 +36,7 @@ add_executable(ctopprm_scene_tests
   scene/UniformGridTest.cpp
   scene/CollisionBackendsTest.cpp
   scene/PrimitiveDistanceTest.cpp
+  scene/HullDistanceTest.cpp
   scene/MotionValidatorsTest.cpp
   scene/SceneSetupTest.cpp
   scene/GateLabellerTest.cpp

@@ -33,6 +33,10 @@ namespace ctopprm
         filteringStateChecks,
         filteringMotionChecks,
         rounds,
+        roadmapHullChecks,
+        clusteringHullChecks,
+        pathSearchHullChecks,
+        filteringHullChecks,
     };
 
     /// How a statistic is published: its OMPL progress-property name (the last
@@ -45,7 +49,7 @@ namespace ctopprm
     };
 
     /// Every statistic, in the order of the enum.
-    inline constexpr std::array<StatisticInfo, 19> statisticTable{{
+    inline constexpr std::array<StatisticInfo, 23> statisticTable{{
         {Statistic::roadmapVertices, "roadmap vertices INTEGER", false},
         {Statistic::roadmapEdges, "roadmap edges INTEGER", false},
         {Statistic::clusters, "clusters INTEGER", true},
@@ -65,25 +69,33 @@ namespace ctopprm
         {Statistic::filteringStateChecks, "filtering state checks INTEGER", false},
         {Statistic::filteringMotionChecks, "filtering motion checks INTEGER", false},
         {Statistic::rounds, "rounds INTEGER", false},
+        {Statistic::roadmapHullChecks, "roadmap hull checks INTEGER", false},
+        {Statistic::clusteringHullChecks, "clustering hull checks INTEGER", true},
+        {Statistic::pathSearchHullChecks, "path search hull checks INTEGER", false},
+        {Statistic::filteringHullChecks, "filtering hull checks INTEGER", false},
     }};
 
     /// The figures of one stage of the solve outline: its time and the
-    /// validity (state) and motion checks it asked of the space information.
+    /// validity (state) and motion checks it asked of the space information,
+    /// and the hulls it asked a HullValidator to certify.
     struct StageStatistics
     {
         Statistic ms;
         Statistic stateChecks;
         Statistic motionChecks;
+        Statistic hullChecks;
     };
 
     inline constexpr StageStatistics roadmapStage{Statistic::roadmapMs, Statistic::roadmapStateChecks,
-                                                  Statistic::roadmapMotionChecks};
+                                                  Statistic::roadmapMotionChecks, Statistic::roadmapHullChecks};
     inline constexpr StageStatistics clusteringStage{Statistic::clusteringMs, Statistic::clusteringStateChecks,
-                                                     Statistic::clusteringMotionChecks};
+                                                     Statistic::clusteringMotionChecks,
+                                                     Statistic::clusteringHullChecks};
     inline constexpr StageStatistics pathSearchStage{Statistic::pathSearchMs, Statistic::pathSearchStateChecks,
-                                                     Statistic::pathSearchMotionChecks};
+                                                     Statistic::pathSearchMotionChecks,
+                                                     Statistic::pathSearchHullChecks};
     inline constexpr StageStatistics filteringStage{Statistic::filteringMs, Statistic::filteringStateChecks,
-                                                    Statistic::filteringMotionChecks};
+                                                    Statistic::filteringMotionChecks, Statistic::filteringHullChecks};
 
     /**
      * \brief The statistics of one solve. Stages report into it while the solve

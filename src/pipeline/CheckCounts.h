@@ -1,5 +1,7 @@
 #pragma once
 
+#include <ctopprm/HullValidator.h>
+
 #include <ompl/base/SpaceInformation.h>
 
 #include <cstdint>
@@ -7,13 +9,15 @@
 namespace ctopprm
 {
     /// The validity and motion checks the planners ask of the space
-    /// information, counted on the thread that asks: a solve runs on one
-    /// thread, so a stage's checks are the change of these across it
-    /// (StageTimer). Every check a stage makes goes through the two functions below.
+    /// information, and the hulls they ask a HullValidator about, counted on
+    /// the thread that asks: a solve runs on one thread, so a stage's checks
+    /// are the change of these across it (StageTimer). Every check a stage
+    /// makes goes through the three functions below.
     struct CheckCounts
     {
         std::uint64_t states{0};
         std::uint64_t motions{0};
+        std::uint64_t hulls{0};
     };
 
     /// This thread's counts since it started.
@@ -28,6 +32,21 @@ namespace ctopprm
     {
         ++threadCheckCounts().states;
         return si.isValid(state);
+    }
+
+    /// The space information's motion validator as a HullValidator, or null
+    /// when it is not one (a dynamic_cast: ask once per pass, not per check).
+    inline const HullValidator *hullValidatorOf(const ompl::base::SpaceInformation &si)
+    {
+        return dynamic_cast<const HullValidator *>(si.getMotionValidator().get());
+    }
+
+    /// validator.checkHull(states, count), counted.
+    inline bool countedCheckHull(const HullValidator &validator, const ompl::base::State *const *states,
+                                 std::size_t count)
+    {
+        ++threadCheckCounts().hulls;
+        return validator.checkHull(states, count);
     }
 
     /// si.checkMotion(a, b), counted.

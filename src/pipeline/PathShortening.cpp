@@ -6,6 +6,7 @@
 #include "pipeline/PeriodicCheck.h"
 
 #include <algorithm>
+#include <array>
 #include <map>
 #include <optional>
 #include <vector>
@@ -30,6 +31,11 @@ namespace ctopprm
         };
 
         using EarlierPull = EarlierPrefix<PullTrace>;
+
+        /// A fan is put to a HullValidator when it spans this many points
+        /// past the reach: a certificate costs about as much as a few motion
+        /// checks, and one that fails is spent.
+        constexpr std::size_t minFanPoints = 2;
 
         /// An anchor's place on the paths' common suffixes: the suffix-tree
         /// node of its segment's first vertex, and its offset among that
@@ -80,6 +86,18 @@ namespace ctopprm
                 return result;
             ompl::base::State *anchorState = si->allocState();
             ompl::base::State *next = si->allocState();
+            // The motions from the anchor to the points of one segment of the
+            // path sweep a triangle: a validator that certifies it answers for
+            // all of them at once (the same reach as point by point).
+            const HullValidator *hulls = hullValidatorOf(*si);
+            ompl::base::State *fanFirst = si->allocState();
+            ompl::base::State *fanLast = si->allocState();
+            auto fanFree = [&](std::size_t first, std::size_t last) {
+                dense.state(first, fanFirst);
+                dense.state(last, fanLast);
+                const std::array<const ompl::base::State *, 3> fan{anchorState, fanFirst, fanLast};
+                return countedCheckHull(*hulls, fan.data(), fan.size());
+            };
             std::size_t anchor = 0;
             // The dense points up to this one are free motions from the anchor.
             std::size_t knownFree = 0;
@@ -124,8 +142,23 @@ namespace ctopprm
                 }
                 std::size_t reach = std::max(anchor, knownFree);
                 knownFree = 0;
+                // Past a fan that was not certified, its points go one by one.
+                std::size_t pointwiseTo = 0;
                 while (reach + 1 < m && !stop.fired())
                 {
+                    if (hulls != nullptr && reach >= pointwiseTo)
+                    {
+                        const std::size_t end = dense.vertexPoint(dense.vertexAt(reach) + 1);
+                        if (end >= reach + minFanPoints)
+                        {
+                            if (fanFree(reach, end))
+                            {
+                                reach = end;
+                                continue;
+                            }
+                            pointwiseTo = end;
+                        }
+                    }
                     dense.state(reach + 1, next);
                     if (!countedCheckMotion(*si, anchorState, next))
                         break;
@@ -151,6 +184,8 @@ namespace ctopprm
             }
             si->freeState(anchorState);
             si->freeState(next);
+            si->freeState(fanFirst);
+            si->freeState(fanLast);
             trace.finished = complete;
             // One named result, so that it is not copied on return.
             if (!complete)

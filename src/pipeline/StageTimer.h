@@ -8,8 +8,8 @@
 
 namespace ctopprm
 {
-    /// Adds the milliseconds of its own lifetime, and the state and motion
-    /// checks made on this thread meanwhile, to one stage's statistics, so a
+    /// Adds the milliseconds of its own lifetime, and the state, motion and
+    /// hull checks made on this thread meanwhile, to one stage's statistics, so a
     /// stage is measured by the scope that runs it, whatever way it leaves.
     class StageTimer
     {
@@ -23,6 +23,7 @@ namespace ctopprm
             statistics_.add(stage_.ms, 1000.0 * ompl::time::seconds(ompl::time::now() - began_));
             statistics_.add(stage_.stateChecks, static_cast<double>(now.states - checks_.states));
             statistics_.add(stage_.motionChecks, static_cast<double>(now.motions - checks_.motions));
+            statistics_.add(stage_.hullChecks, static_cast<double>(now.hulls - checks_.hulls));
         }
         StageTimer(const StageTimer &) = delete;
         StageTimer &operator=(const StageTimer &) = delete;

@@ -1,5 +1,6 @@
 #include <ctopprm/scene/CollisionWorld.h>
 
+#include "scene/HullDistance.h"
 #include "scene/PrimitiveDistance.h"
 #include "scene/PrimitiveWorld.h"
 
@@ -16,6 +17,8 @@
 #include <limits>
 #include <map>
 #include <optional>
+#include <stdexcept>
+#include <string>
 #include <type_traits>
 
 namespace ctopprm::scene
@@ -208,6 +211,14 @@ namespace ctopprm::scene
         fcl::CollisionObjectd query(shape, tf);
         query.computeAABB();
         return !collides(*manager_, query);
+    }
+
+    bool CollisionWorld::hullFree(const Eigen::Vector3d *points, std::size_t count, double radius) const
+    {
+        if (count == 0 || count > maxHullPoints)
+            throw std::invalid_argument("CollisionWorld::hullFree: " + std::to_string(count) +
+                                        " points, expected 1 to " + std::to_string(maxHullPoints));
+        return primitives_ && objects_.empty() && solids_.empty() && primitives_->hullFree(points, count, radius);
     }
 
     double CollisionWorld::distance(const Eigen::Vector3d &point) const

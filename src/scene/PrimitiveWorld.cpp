@@ -1,5 +1,6 @@
 #include "scene/PrimitiveWorld.h"
 
+#include "scene/HullDistance.h"
 #include "scene/PrimitiveDistance.h"
 
 #include <algorithm>
@@ -38,6 +39,26 @@ namespace ctopprm::scene
             if ((box.min.array() > swept.max.array()).any() || (box.max.array() < swept.min.array()).any())
                 return true;
             return clear(i);
+        });
+    }
+
+    bool PrimitiveWorld::hullFree(const Eigen::Vector3d *points, std::size_t count, double radius) const
+    {
+        const Eigen::Vector3d r = Eigen::Vector3d::Constant(radius);
+        AlignedBox swept{points[0], points[0]};
+        for (std::size_t i = 1; i < count; ++i)
+        {
+            swept.min = swept.min.cwiseMin(points[i]);
+            swept.max = swept.max.cwiseMax(points[i]);
+        }
+        swept.min -= r;
+        swept.max += r;
+        return tree_.visitOverlapping(swept, [&](std::uint32_t i) {
+            const auto &box = bounds_[i];
+            if ((box.min.array() > swept.max.array()).any() || (box.max.array() < swept.min.array()).any())
+                return true;
+            return std::visit([&](const auto &shape) { return hullFarther(points, count, shape, radius); },
+                              primitives_[i]);
         });
     }
 

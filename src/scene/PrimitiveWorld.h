@@ -28,6 +28,12 @@ namespace ctopprm::scene
         /// when they coincide) stays farther than \p radius from every primitive.
         bool free(const Eigen::Vector3d &a, const Eigen::Vector3d &b, double radius) const;
 
+        /// True only when the convex hull of \p points (1 to maxHullPoints)
+        /// stays farther than \p radius from every primitive: then so does
+        /// every segment between two of its points (false may also mean that
+        /// a primitive's certificate did not settle; HullDistance.h).
+        bool hullFree(const Eigen::Vector3d *points, std::size_t count, double radius) const;
+
         /// Distance from \p point to the nearest primitive, 0 inside one,
         /// +infinity when there is none.
         double distance(const Eigen::Vector3d &point) const;

@@ -2,6 +2,10 @@
 
 #include <ompl/base/SpaceInformation.h>
 
+#include <array>
+#include <stdexcept>
+#include <string>
+
 namespace ctopprm::scene
 {
     SweptSphereMotionValidator::SweptSphereMotionValidator(const ompl::base::SpaceInformationPtr &si,
@@ -15,6 +19,21 @@ namespace ctopprm::scene
         // The bounds are a box, so a segment between two states inside them stays inside.
         return si_->satisfiesBounds(s1) && si_->satisfiesBounds(s2) &&
                world_->capsuleFree(position_(s1), position_(s2), robotRadius_);
+    }
+
+    bool SweptSphereMotionValidator::checkHull(const ompl::base::State *const *states, std::size_t count) const
+    {
+        if (count == 0 || count > maxStates)
+            throw std::invalid_argument("SweptSphereMotionValidator::checkHull: " + std::to_string(count) +
+                                        " states, expected 1 to " + std::to_string(maxStates));
+        std::array<Eigen::Vector3d, maxStates> points;
+        for (std::size_t i = 0; i < count; ++i)
+        {
+            if (!si_->satisfiesBounds(states[i]))
+                return false;
+            points[i] = position_(states[i]);
+        }
+        return world_->hullFree(points.data(), count, robotRadius_);
     }
 
     bool SweptSphereMotionValidator::checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const

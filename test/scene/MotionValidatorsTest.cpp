@@ -9,7 +9,10 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <stdexcept>
+#include <vector>
 
 using namespace ctopprm::scene;
 namespace ob = ompl::base;
@@ -155,4 +158,57 @@ TEST(MotionValidators, DiscreteCheckRefusesANonPositiveResolution)
     EXPECT_THROW(
         ResolutionMotionValidator(w.si, w.world, 0.05, w.position, 0.0, ResolutionMotionValidator::Inflation::Exact),
         std::invalid_argument);
+}
+
+TEST(MotionValidators, SweptSphereCertifiesOnlyHullsWhoseMotionsItPasses)
+{
+    World w;
+    const SweptSphereMotionValidator exact(w.si, w.world, 0.05, w.position);
+    ob::ScopedState<> p(w.si), q(w.si);
+    auto hull = [&](std::initializer_list<std::pair<double, double>> corners) {
+        std::vector<ob::ScopedState<>> states;
+        for (const auto &[x, y] : corners)
+        {
+            states.emplace_back(w.si);
+            World::set(states.back().get(), x, y);
+        }
+        std::vector<const ob::State *> raw;
+        for (const auto &s : states)
+            raw.push_back(s.get());
+        return exact.checkHull(raw.data(), raw.size());
+    };
+    // Left of the wall (its face at x = 4.99, the robot 0.05 round).
+    EXPECT_TRUE(hull({{0.5, 0.2}, {4.9, 1.0}, {1.0, 1.9}}));
+    EXPECT_TRUE(hull({{0.5, 0.2}, {4.9, 1.0}, {1.0, 1.9}, {4.0, 1.8}}));
+    // Within the radius of the wall, across it, and out of the bounds.
+    EXPECT_FALSE(hull({{0.5, 0.2}, {4.95, 1.0}, {1.0, 1.9}}));
+    EXPECT_FALSE(hull({{4.0, 0.5}, {6.0, 0.5}, {5.0, 1.5}}));
+    EXPECT_FALSE(hull({{0.5, 0.2}, {4.0, 1.0}, {1.0, 12.0}}));
+    EXPECT_THROW(exact.checkHull(nullptr, 0), std::invalid_argument);
+    // Every motion within a certified hull passes.
+    ompl::RNG rng(3);
+    auto inside = [&](ob::ScopedState<> &s) {
+        const double u = rng.uniform01();
+        const double v = rng.uniform01() * (1.0 - u);
+        World::set(s.get(), 0.5 + u * 4.4 + v * 0.5, 0.2 + u * 0.8 + v * 1.7);
+    };
+    for (int i = 0; i < 1000; ++i)
+    {
+        inside(p);
+        inside(q);
+        EXPECT_TRUE(exact.checkMotion(p.get(), q.get()));
+    }
+}
+
+TEST(MotionValidators, NoHullIsCertifiedWhereFclAnswers)
+{
+    // FCL's back end (and any world with meshes) gives no certificates:
+    // the planner then checks motion by motion.
+    auto fcl =
+        std::make_shared<CollisionWorld>(std::vector<Obstacle>{Box{{5, 1, 1}, {0.02, 10, 10}}}, CollisionBackend::Fcl);
+    const std::array<Eigen::Vector3d, 3> far{Eigen::Vector3d(0.5, 0.2, 1), Eigen::Vector3d(1, 0.2, 1),
+                                             Eigen::Vector3d(0.5, 1, 1)};
+    EXPECT_FALSE(fcl->hullFree(far.data(), far.size(), 0.05));
+    const CollisionWorld analytic(std::vector<Obstacle>{Box{{5, 1, 1}, {0.02, 10, 10}}});
+    EXPECT_TRUE(analytic.hullFree(far.data(), far.size(), 0.05));
 }

@@ -49,6 +49,13 @@ namespace ctopprm::scene
         /// obstacle: one query of the swept volume, a capsule.
         bool capsuleFree(const Eigen::Vector3d &a, const Eigen::Vector3d &b, double radius) const;
 
+        /// True only when a sphere of \p radius anywhere in the convex hull of
+        /// \p points (1 to 4 of them) touches no obstacle, so that it moves
+        /// freely between any two points of the hull. False means "not shown":
+        /// the hull may touch an obstacle, a certificate may not have settled,
+        /// or the world holds meshes or answers by FCL (no certificates).
+        bool hullFree(const Eigen::Vector3d *points, std::size_t count, double radius) const;
+
         /// Distance from \p point to the nearest obstacle, 0 inside one,
         /// +infinity in an empty world.
         double distance(const Eigen::Vector3d &point) const;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <ctopprm/HullValidator.h>
 #include <ctopprm/scene/CollisionWorld.h>
 #include <ctopprm/scene/RobotPosition.h>
 
@@ -11,8 +12,10 @@ namespace ctopprm::scene
 {
     /// Exact motion check for a sphere moving on a straight segment: its
     /// swept volume is a capsule, tested with one FCL query, so no thin wall
-    /// is tunnelled through whatever the segment's length.
-    class SweptSphereMotionValidator : public ompl::base::MotionValidator
+    /// is tunnelled through whatever the segment's length. It also certifies
+    /// the hull of a few states (HullValidator) where the world's obstacles
+    /// are all primitives.
+    class SweptSphereMotionValidator : public ompl::base::MotionValidator, public HullValidator
     {
     public:
         SweptSphereMotionValidator(const ompl::base::SpaceInformationPtr &si,
@@ -24,6 +27,10 @@ namespace ctopprm::scene
         /// found by bisection to a millionth of the motion.
         bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2,
                          std::pair<ompl::base::State *, double> &lastValid) const override;
+        /// Every state of the hull within the bounds (they are a box) and the
+        /// robot's centre over the hull of the states' positions (an affine
+        /// image) clear of every obstacle: CollisionWorld::hullFree().
+        bool checkHull(const ompl::base::State *const *states, std::size_t count) const override;
 
     private:
         bool free(const ompl::base::State *s1, const ompl::base::State *s2) const;
