@@ -277,6 +277,7 @@ namespace ctopprm
             ompl::base::State *b = si->allocState();
             ompl::base::State *freeA = si->allocState();
             ompl::base::State *freeB = si->allocState();
+            const HullValidator *hulls = hullValidatorOf(*si);
             PeriodicCheck stop(ptc, 16);
             bool continued = false;
             for (std::size_t i = first; i + 1 < n && !stop.fired(); ++i)
@@ -316,6 +317,28 @@ namespace ctopprm
                     std::swap(a, freeA);
                     std::swap(b, freeB);
                     cut += step;
+                    // Past the first free chord, the sweep's chords up to the
+                    // midpoints lie in the hull of that chord and the last:
+                    // certified, the corner is cut as deep at once.
+                    if (hulls != nullptr && cut == step)
+                    {
+                        double deepest = cut;
+                        while (deepest + step <= 0.5)
+                            deepest += step;
+                        if (deepest >= cut + static_cast<double>(minFanPoints) * step)
+                        {
+                            space->interpolate(corner, previous, deepest, a);
+                            space->interpolate(corner, next, deepest, b);
+                            const std::array<const ompl::base::State *, 4> band{freeA, freeB, a, b};
+                            if (countedCheckHull(*hulls, band.data(), band.size()))
+                            {
+                                std::swap(a, freeA);
+                                std::swap(b, freeB);
+                                cut = deepest;
+                                break;
+                            }
+                        }
+                    }
                 }
                 // The cut's own ends were never motion checks: a discrete
                 // validator checks other points of a piece of a checked motion.

@@ -304,7 +304,7 @@ namespace
     };
 } // namespace
 
-TEST(PathShortening, CertifiedFansGiveThePathOfPointByPointWithFewerMotionChecks)
+TEST(PathShortening, CertifiedHullsGiveThePathsOfPointByPointWithFewerMotionChecks)
 {
     const std::vector<test::Rect> boxes{{1.5, 1.0, 3.5, 2.5}};
     const auto plain = test::planarWorld(5, 4, boxes, 0.0005);
@@ -320,4 +320,12 @@ TEST(PathShortening, CertifiedFansGiveThePathOfPointByPointWithFewerMotionChecks
     EXPECT_EQ(middle.hulls, before.hulls);
     EXPECT_GT(after.hulls, middle.hulls);
     EXPECT_LT(after.motions - middle.motions, middle.motions - before.motions);
+    // A corner in free space above the box: its whole sweep is one certificate.
+    const std::vector<std::pair<double, double>> corner{{0.2, 3.2}, {2.5, 3.9}, {4.8, 3.2}};
+    const auto cutPointwise = cutCorners(test::polyline(plain, corner), 0.05, never);
+    const auto hullsBefore = threadCheckCounts().hulls;
+    const auto cutWithHulls = cutCorners(test::polyline(certified, corner), 0.05, never);
+    expectSamePaths(cutWithHulls, cutPointwise);
+    EXPECT_EQ(cutWithHulls.getStateCount(), 4u);
+    EXPECT_GT(threadCheckCounts().hulls, hullsBefore);
 }
