@@ -12,6 +12,7 @@
 #include "pipeline/Roadmap.h"
 #include "pipeline/SeededSampler.h"
 
+#include <ctopprm/HullValidator.h>
 #include <ctopprm/scene/SceneLoader.h>
 #include <ctopprm/scene/SceneSetup.h>
 
@@ -20,6 +21,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <array>
 #include <limits>
 #include <map>
 #include <memory>
@@ -240,6 +243,42 @@ namespace
             benchmark::DoNotOptimize(space.si->checkMotion(a, b));
         }
     }
+
+    /// A hull certificate (HullValidator) of the triangle of two roadmap
+    /// edges that meet: the kind of fan the pull puts to it, certified or not.
+    void HullCheck(benchmark::State &state)
+    {
+        auto &s = stages(sceneName(state));
+        const auto space = scene::makeSceneSpace(s.scene, scene::MotionCheck::SweptSphere);
+        const auto *hulls = dynamic_cast<const HullValidator *>(space.si->getMotionValidator().get());
+        if (hulls == nullptr)
+        {
+            state.SkipWithError("the swept-sphere validator is no HullValidator");
+            return;
+        }
+        const auto &g = s.roadmap->graph();
+        std::vector<std::array<const ompl::base::State *, 3>> triangles;
+        for (const auto v : boost::make_iterator_range(boost::vertices(g)))
+        {
+            const ompl::base::State *previous = nullptr;
+            for (const auto u : boost::make_iterator_range(boost::adjacent_vertices(v, g)))
+            {
+                if (previous != nullptr)
+                    triangles.push_back({previous, s.roadmap->state(v), s.roadmap->state(u)});
+                previous = s.roadmap->state(u);
+            }
+        }
+        std::size_t i = 0;
+        std::size_t certified = 0;
+        for (auto _ : state)
+        {
+            const bool shown = hulls->checkHull(triangles[i++ % triangles.size()].data(), 3);
+            certified += shown ? 1 : 0;
+            benchmark::DoNotOptimize(shown);
+        }
+        state.counters["certified"] =
+            benchmark::Counter(static_cast<double>(certified) / static_cast<double>(std::max<std::size_t>(i, 1)));
+    }
 } // namespace
 
 BENCHMARK(Roadmap_)->Name("Roadmap")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
@@ -250,6 +289,7 @@ BENCHMARK(PathSearch_)->Name("PathSearch")->Arg(0)->Arg(1)->Unit(benchmark::kMic
 BENCHMARK(Filtering)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(StateCheck)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 BENCHMARK(MotionCheck)->ArgsProduct({{0, 1}, {0, 1}})->Unit(benchmark::kMicrosecond);
+BENCHMARK(HullCheck)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 int main(int argc, char **argv)
 {
