@@ -14,7 +14,10 @@ namespace ctopprm
     /// reach the new anchor. Every motion from the anchor to the points it
     /// passes was checked, so the original is swept onto the result through
     /// free space. Every motion of the result passed si->checkMotion. The
-    /// result is never longer than \p path.
+    /// result is never longer than \p path. Where the motion validator is a
+    /// HullValidator, the motions from the anchor to the points of one
+    /// segment of the path are asked as one fan first; a certified fan
+    /// stands for them, so the result is the same with fewer checks.
     ///
     /// Unlike the authors' code it needs no distance field and never adds a
     /// point whose motions were not checked. When \p ptc fires it returns the
@@ -44,7 +47,9 @@ namespace ctopprm
     /// to them from its neighbours pass too (every motion of the result
     /// passed si->checkMotion). The chords sweep the cut-off triangle, so the
     /// result keeps the class; a corner against an obstacle costs one motion
-    /// check. A vertex closer than \p uvdResolution to the last one kept is
+    /// check. Where the motion validator is a HullValidator, the chords past
+    /// the first free one are asked as one band (the hull of that chord and
+    /// the deepest), the same cut where it is certified. A vertex closer than \p uvdResolution to the last one kept is
     /// dropped when the motion past it is free.
     ///
     /// Why: shortenPath() stops at a corner in free space when neither of its
