@@ -104,6 +104,7 @@ add_library(ctopprm_scene
   src/scene/UniformGrid.cpp
   src/scene/PrimitiveDistance.cpp
   src/scene/HullDistance.cpp
+  src/scene/StateHull.cpp
   src/scene/PrimitiveWorld.cpp
   src/scene/SceneSetup.cpp)
 add_library(ctopprm::scene ALIAS ctopprm_scene)

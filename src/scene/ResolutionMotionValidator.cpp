@@ -1,7 +1,10 @@
 #include <ctopprm/scene/ResolutionMotionValidator.h>
 
+#include "scene/StateHull.h"
+
 #include <ompl/base/SpaceInformation.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -60,6 +63,12 @@ namespace ctopprm::scene
             if (!world_->sphereFree(a + (b - a) * spheres[i].first, spheres[i].second))
                 return i;
         return spheres.size();
+    }
+
+    bool ResolutionMotionValidator::checkHull(const ompl::base::State *const *states, std::size_t count) const
+    {
+        return stateHullFree(*si_, *world_, position_, states, count, std::max(robotRadius_, interiorRadius_),
+                             "ResolutionMotionValidator::checkHull");
     }
 
     bool ResolutionMotionValidator::checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const

@@ -1,10 +1,8 @@
 #include <ctopprm/scene/SweptSphereMotionValidator.h>
 
-#include <ompl/base/SpaceInformation.h>
+#include "scene/StateHull.h"
 
-#include <array>
-#include <stdexcept>
-#include <string>
+#include <ompl/base/SpaceInformation.h>
 
 namespace ctopprm::scene
 {
@@ -23,17 +21,8 @@ namespace ctopprm::scene
 
     bool SweptSphereMotionValidator::checkHull(const ompl::base::State *const *states, std::size_t count) const
     {
-        if (count == 0 || count > maxStates)
-            throw std::invalid_argument("SweptSphereMotionValidator::checkHull: " + std::to_string(count) +
-                                        " states, expected 1 to " + std::to_string(maxStates));
-        std::array<Eigen::Vector3d, maxStates> points;
-        for (std::size_t i = 0; i < count; ++i)
-        {
-            if (!si_->satisfiesBounds(states[i]))
-                return false;
-            points[i] = position_(states[i]);
-        }
-        return world_->hullFree(points.data(), count, robotRadius_);
+        return stateHullFree(*si_, *world_, position_, states, count, robotRadius_,
+                             "SweptSphereMotionValidator::checkHull");
     }
 
     bool SweptSphereMotionValidator::checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const

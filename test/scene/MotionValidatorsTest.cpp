@@ -212,3 +212,45 @@ TEST(MotionValidators, NoHullIsCertifiedWhereFclAnswers)
     const CollisionWorld analytic(std::vector<Obstacle>{Box{{5, 1, 1}, {0.02, 10, 10}}});
     EXPECT_TRUE(analytic.hullFree(far.data(), far.size(), 0.05));
 }
+
+TEST(MotionValidators, DiscreteCheckCertifiesHullsClearOfItsLargestSphere)
+{
+    World w;
+    // Interior spheres of radius hypot(0.05, 0.1) = 0.112 every 0.2 m: a
+    // hull reaching x = 4.9 is 0.09 from the wall's face, clear of the robot
+    // (the swept-sphere validator certifies it) but not of those spheres.
+    const ResolutionMotionValidator inflated(w.si, w.world, 0.05, w.position, 0.2,
+                                             ResolutionMotionValidator::Inflation::Exact);
+    const ResolutionMotionValidator paper(w.si, w.world, 0.05, w.position, 0.2,
+                                          ResolutionMotionValidator::Inflation::None);
+    std::vector<ob::ScopedState<>> corners;
+    auto hull = [&](const ompl::base::MotionValidator &validator, std::vector<std::pair<double, double>> points) {
+        corners.clear();
+        std::vector<const ob::State *> raw;
+        for (const auto &[x, y] : points)
+        {
+            corners.emplace_back(w.si);
+            World::set(corners.back().get(), x, y);
+        }
+        for (const auto &c : corners)
+            raw.push_back(c.get());
+        return dynamic_cast<const ctopprm::HullValidator &>(validator).checkHull(raw.data(), raw.size());
+    };
+    EXPECT_FALSE(hull(inflated, {{0.5, 0.2}, {4.9, 1.0}, {1.0, 1.9}}));
+    EXPECT_TRUE(hull(paper, {{0.5, 0.2}, {4.9, 1.0}, {1.0, 1.9}}));
+    EXPECT_TRUE(hull(inflated, {{0.5, 0.2}, {4.85, 1.0}, {1.0, 1.9}}));
+    // Every motion within a certified hull passes the inflated check.
+    ompl::RNG rng(5);
+    ob::ScopedState<> p(w.si), q(w.si);
+    auto inside = [&](ob::ScopedState<> &s) {
+        const double u = rng.uniform01();
+        const double v = rng.uniform01() * (1.0 - u);
+        World::set(s.get(), 0.5 + u * 4.35 + v * 0.5, 0.2 + u * 0.8 + v * 1.7);
+    };
+    for (int i = 0; i < 1000; ++i)
+    {
+        inside(p);
+        inside(q);
+        EXPECT_TRUE(inflated.checkMotion(p.get(), q.get()));
+    }
+}

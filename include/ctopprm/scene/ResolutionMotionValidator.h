@@ -1,5 +1,6 @@
 #pragma once
 
+#include <ctopprm/HullValidator.h>
 #include <ctopprm/scene/CollisionWorld.h>
 #include <ctopprm/scene/RobotPosition.h>
 
@@ -28,7 +29,7 @@ namespace ctopprm::scene
     /// resolution apart that both miss it give h^2 >= r'^2 - resolution^2 / 4
     /// = r^2, and an end with a sphere at most resolution / 2 away gives
     /// the same.
-    class ResolutionMotionValidator : public ompl::base::MotionValidator
+    class ResolutionMotionValidator : public ompl::base::MotionValidator, public HullValidator
     {
     public:
         enum class Inflation
@@ -46,6 +47,11 @@ namespace ctopprm::scene
         bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const override;
         bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2,
                          std::pair<ompl::base::State *, double> &lastValid) const override;
+        /// Every state of the hull within the bounds, and the hull of the
+        /// robot's positions farther than the larger sphere radius (the
+        /// interior one when inflated) from every obstacle: each sphere the
+        /// discrete check places is then free (CollisionWorld::hullFree()).
+        bool checkHull(const ompl::base::State *const *states, std::size_t count) const override;
 
     private:
         /// Where along the segment (0..1) the checked spheres sit, in order, with their radii.

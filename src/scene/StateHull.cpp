@@ -1,0 +1,27 @@
+#include "scene/StateHull.h"
+
+#include <ctopprm/HullValidator.h>
+
+#include <array>
+#include <stdexcept>
+#include <string>
+
+namespace ctopprm::scene
+{
+    bool stateHullFree(const ompl::base::SpaceInformation &si, const CollisionWorld &world,
+                       const RobotPosition &position, const ompl::base::State *const *states, std::size_t count,
+                       double radius, const char *caller)
+    {
+        if (count == 0 || count > HullValidator::maxStates)
+            throw std::invalid_argument(std::string(caller) + ": " + std::to_string(count) + " states, expected 1 to " +
+                                        std::to_string(HullValidator::maxStates));
+        std::array<Eigen::Vector3d, HullValidator::maxStates> points;
+        for (std::size_t i = 0; i < count; ++i)
+        {
+            if (!si.satisfiesBounds(states[i]))
+                return false;
+            points[i] = position(states[i]);
+        }
+        return world.hullFree(points.data(), count, radius);
+    }
+} // namespace ctopprm::scene
