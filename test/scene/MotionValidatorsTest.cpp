@@ -160,12 +160,13 @@ TEST(MotionValidators, DiscreteCheckRefusesANonPositiveResolution)
         std::invalid_argument);
 }
 
-TEST(MotionValidators, SweptSphereCertifiesOnlyHullsWhoseMotionsItPasses)
+namespace
 {
-    World w;
-    const SweptSphereMotionValidator exact(w.si, w.world, 0.05, w.position);
-    ob::ScopedState<> p(w.si), q(w.si);
-    auto hull = [&](std::initializer_list<std::pair<double, double>> corners) {
+    using Corners = std::vector<std::pair<double, double>>;
+
+    /// checkHull() of the states at \p corners of World's plane.
+    bool certifies(const ob::MotionValidator &validator, const World &w, const Corners &corners)
+    {
         std::vector<ob::ScopedState<>> states;
         for (const auto &[x, y] : corners)
         {
@@ -175,29 +176,43 @@ TEST(MotionValidators, SweptSphereCertifiesOnlyHullsWhoseMotionsItPasses)
         std::vector<const ob::State *> raw;
         for (const auto &s : states)
             raw.push_back(s.get());
-        return exact.checkHull(raw.data(), raw.size());
-    };
-    // Left of the wall (its face at x = 4.99, the robot 0.05 round).
-    EXPECT_TRUE(hull({{0.5, 0.2}, {4.9, 1.0}, {1.0, 1.9}}));
-    EXPECT_TRUE(hull({{0.5, 0.2}, {4.9, 1.0}, {1.0, 1.9}, {4.0, 1.8}}));
-    // Within the radius of the wall, across it, and out of the bounds.
-    EXPECT_FALSE(hull({{0.5, 0.2}, {4.95, 1.0}, {1.0, 1.9}}));
-    EXPECT_FALSE(hull({{4.0, 0.5}, {6.0, 0.5}, {5.0, 1.5}}));
-    EXPECT_FALSE(hull({{0.5, 0.2}, {4.0, 1.0}, {1.0, 12.0}}));
-    EXPECT_THROW(exact.checkHull(nullptr, 0), std::invalid_argument);
-    // Every motion within a certified hull passes.
-    ompl::RNG rng(3);
-    auto inside = [&](ob::ScopedState<> &s) {
-        const double u = rng.uniform01();
-        const double v = rng.uniform01() * (1.0 - u);
-        World::set(s.get(), 0.5 + u * 4.4 + v * 0.5, 0.2 + u * 0.8 + v * 1.7);
-    };
-    for (int i = 0; i < 1000; ++i)
-    {
-        inside(p);
-        inside(q);
-        EXPECT_TRUE(exact.checkMotion(p.get(), q.get()));
+        return dynamic_cast<const ctopprm::HullValidator &>(validator).checkHull(raw.data(), raw.size());
     }
+
+    /// Motions between random points of triangle \p t all pass \p validator.
+    void expectEveryMotionWithinPasses(const ob::MotionValidator &validator, const World &w, const Corners &t)
+    {
+        ompl::RNG rng(3);
+        ob::ScopedState<> p(w.si), q(w.si);
+        auto inside = [&](ob::ScopedState<> &s) {
+            const double u = rng.uniform01();
+            const double v = rng.uniform01() * (1.0 - u);
+            World::set(s.get(), t[0].first + u * (t[1].first - t[0].first) + v * (t[2].first - t[0].first),
+                       t[0].second + u * (t[1].second - t[0].second) + v * (t[2].second - t[0].second));
+        };
+        for (int i = 0; i < 1000; ++i)
+        {
+            inside(p);
+            inside(q);
+            EXPECT_TRUE(validator.checkMotion(p.get(), q.get()));
+        }
+    }
+} // namespace
+
+TEST(MotionValidators, SweptSphereCertifiesOnlyHullsWhoseMotionsItPasses)
+{
+    World w;
+    const SweptSphereMotionValidator exact(w.si, w.world, 0.05, w.position);
+    // Left of the wall (its face at x = 4.99, the robot 0.05 round).
+    const Corners left{{0.5, 0.2}, {4.9, 1.0}, {1.0, 1.9}};
+    EXPECT_TRUE(certifies(exact, w, left));
+    EXPECT_TRUE(certifies(exact, w, {{0.5, 0.2}, {4.9, 1.0}, {1.0, 1.9}, {4.0, 1.8}}));
+    // Within the radius of the wall, across it, and out of the bounds.
+    EXPECT_FALSE(certifies(exact, w, {{0.5, 0.2}, {4.95, 1.0}, {1.0, 1.9}}));
+    EXPECT_FALSE(certifies(exact, w, {{4.0, 0.5}, {6.0, 0.5}, {5.0, 1.5}}));
+    EXPECT_FALSE(certifies(exact, w, {{0.5, 0.2}, {4.0, 1.0}, {1.0, 12.0}}));
+    EXPECT_THROW(exact.checkHull(nullptr, 0), std::invalid_argument);
+    expectEveryMotionWithinPasses(exact, w, left);
 }
 
 TEST(MotionValidators, NoHullIsCertifiedWhereFclAnswers)
@@ -223,34 +238,9 @@ TEST(MotionValidators, DiscreteCheckCertifiesHullsClearOfItsLargestSphere)
                                              ResolutionMotionValidator::Inflation::Exact);
     const ResolutionMotionValidator paper(w.si, w.world, 0.05, w.position, 0.2,
                                           ResolutionMotionValidator::Inflation::None);
-    std::vector<ob::ScopedState<>> corners;
-    auto hull = [&](const ompl::base::MotionValidator &validator, std::vector<std::pair<double, double>> points) {
-        corners.clear();
-        std::vector<const ob::State *> raw;
-        for (const auto &[x, y] : points)
-        {
-            corners.emplace_back(w.si);
-            World::set(corners.back().get(), x, y);
-        }
-        for (const auto &c : corners)
-            raw.push_back(c.get());
-        return dynamic_cast<const ctopprm::HullValidator &>(validator).checkHull(raw.data(), raw.size());
-    };
-    EXPECT_FALSE(hull(inflated, {{0.5, 0.2}, {4.9, 1.0}, {1.0, 1.9}}));
-    EXPECT_TRUE(hull(paper, {{0.5, 0.2}, {4.9, 1.0}, {1.0, 1.9}}));
-    EXPECT_TRUE(hull(inflated, {{0.5, 0.2}, {4.85, 1.0}, {1.0, 1.9}}));
-    // Every motion within a certified hull passes the inflated check.
-    ompl::RNG rng(5);
-    ob::ScopedState<> p(w.si), q(w.si);
-    auto inside = [&](ob::ScopedState<> &s) {
-        const double u = rng.uniform01();
-        const double v = rng.uniform01() * (1.0 - u);
-        World::set(s.get(), 0.5 + u * 4.35 + v * 0.5, 0.2 + u * 0.8 + v * 1.7);
-    };
-    for (int i = 0; i < 1000; ++i)
-    {
-        inside(p);
-        inside(q);
-        EXPECT_TRUE(inflated.checkMotion(p.get(), q.get()));
-    }
+    EXPECT_FALSE(certifies(inflated, w, {{0.5, 0.2}, {4.9, 1.0}, {1.0, 1.9}}));
+    EXPECT_TRUE(certifies(paper, w, {{0.5, 0.2}, {4.9, 1.0}, {1.0, 1.9}}));
+    const Corners clear{{0.5, 0.2}, {4.85, 1.0}, {1.0, 1.9}};
+    EXPECT_TRUE(certifies(inflated, w, clear));
+    expectEveryMotionWithinPasses(inflated, w, clear);
 }
