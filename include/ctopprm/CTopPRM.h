@@ -33,7 +33,9 @@ namespace ctopprm
      * Only OMPL's abstractions are used: the space's distance and
      * interpolation, the validity checker, and si->checkMotion for every
      * roadmap edge and every segment of the UVD check, so a custom motion
-     * validator is honoured.
+     * validator is honoured. A motion validator that is also a HullValidator
+     * is asked for whole fans of the shortening's motions at once (the same
+     * paths, fewer checks).
      *
      * Every distinct path is added to the ProblemDefinition as an exact
      * solution, shortest first (MultiPathPlanner). When the termination
