@@ -156,7 +156,20 @@ namespace ctopprm
                                 reach = end;
                                 continue;
                             }
+                            // Halve the refused fan while its first part is
+                            // certified: a certificate costs less than the
+                            // motions it stands for.
+                            std::size_t refused = end;
+                            while (refused >= reach + 2 * minFanPoints)
+                            {
+                                const std::size_t middle = reach + (refused - reach) / 2;
+                                if (fanFree(reach, middle))
+                                    reach = middle;
+                                else
+                                    refused = middle;
+                            }
                             pointwiseTo = end;
+                            continue;
                         }
                     }
                     dense.state(reach + 1, next);
