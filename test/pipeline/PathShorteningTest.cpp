@@ -5,6 +5,7 @@
 #include "pipeline/Deformation.h"
 
 #include <ompl/base/DiscreteMotionValidator.h>
+#include <ompl/util/RandomNumbers.h>
 
 #include <gtest/gtest.h>
 
@@ -328,4 +329,43 @@ TEST(PathShortening, CertifiedHullsGiveThePathsOfPointByPointWithFewerMotionChec
     expectSamePaths(cutWithHulls, cutPointwise);
     EXPECT_EQ(cutWithHulls.getStateCount(), 4u);
     EXPECT_GT(threadCheckCounts().hulls, hullsBefore);
+}
+
+TEST(PathShortening, CertifiedHullsNeverChangeAPullOrACut)
+{
+    // Random zigzags among three rectangles: with every certificate the
+    // rectangle validator gives, each pull and cut is the one point by point.
+    const std::vector<test::Rect> boxes{{1.0, 1.0, 1.6, 2.6}, {2.4, 0.4, 3.0, 2.0}, {3.6, 1.6, 4.2, 3.4}};
+    const auto plain = test::planarWorld(5, 4, boxes, 0.005);
+    const auto certified = test::planarWorld(5, 4, boxes, 0.005);
+    certified->setMotionValidator(std::make_shared<RectangleHullValidator>(certified, boxes));
+    ompl::RNG rng(11);
+    int compared = 0;
+    for (int trial = 0; trial < 200; ++trial)
+    {
+        // Each vertex drawn until the segment to it is free.
+        std::vector<std::pair<double, double>> zigzag{{0.2, rng.uniformReal(0.2, 3.8)}};
+        while (zigzag.back().first < 4.4)
+        {
+            bool extended = false;
+            for (int attempt = 0; attempt < 50 && !extended; ++attempt)
+            {
+                const std::pair<double, double> next{std::min(4.8, zigzag.back().first + rng.uniformReal(0.2, 0.9)),
+                                                     rng.uniformReal(0.1, 3.9)};
+                extended = test::polyline(plain, {zigzag.back(), next}).check();
+                if (extended)
+                    zigzag.push_back(next);
+            }
+            if (!extended)
+                break;
+        }
+        if (zigzag.back().first < 4.4)
+            continue;
+        ++compared;
+        SCOPED_TRACE(trial);
+        const auto path = test::polyline(plain, zigzag);
+        expectSamePaths(shortenPath(test::polyline(certified, zigzag), 0.05, never), shortenPath(path, 0.05, never));
+        expectSamePaths(cutCorners(test::polyline(certified, zigzag), 0.05, never), cutCorners(path, 0.05, never));
+    }
+    EXPECT_GT(compared, 100);
 }
