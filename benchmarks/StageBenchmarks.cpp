@@ -12,7 +12,6 @@
 #include "pipeline/Roadmap.h"
 #include "pipeline/SeededSampler.h"
 
-#include <ctopprm/HullValidator.h>
 #include <ctopprm/scene/SceneLoader.h>
 #include <ctopprm/scene/SceneSetup.h>
 
@@ -250,7 +249,7 @@ namespace
     {
         auto &s = stages(sceneName(state));
         const auto space = scene::makeSceneSpace(s.scene, scene::MotionCheck::SweptSphere);
-        const auto *hulls = dynamic_cast<const HullValidator *>(space.si->getMotionValidator().get());
+        const auto *hulls = hullValidatorOf(*space.si);
         if (hulls == nullptr)
         {
             state.SkipWithError("the swept-sphere validator is no HullValidator");

@@ -90,8 +90,8 @@ namespace ctopprm
             // path sweep a triangle: a validator that certifies it answers for
             // all of them at once (the same reach as point by point).
             const HullValidator *hulls = hullValidatorOf(*si);
-            ompl::base::State *fanFirst = si->allocState();
-            ompl::base::State *fanLast = si->allocState();
+            ompl::base::State *fanFirst = hulls != nullptr ? si->allocState() : nullptr;
+            ompl::base::State *fanLast = hulls != nullptr ? si->allocState() : nullptr;
             auto fanFree = [&](std::size_t first, std::size_t last) {
                 dense.state(first, fanFirst);
                 dense.state(last, fanLast);
@@ -197,8 +197,11 @@ namespace ctopprm
             }
             si->freeState(anchorState);
             si->freeState(next);
-            si->freeState(fanFirst);
-            si->freeState(fanLast);
+            if (hulls != nullptr)
+            {
+                si->freeState(fanFirst);
+                si->freeState(fanLast);
+            }
             trace.finished = complete;
             // One named result, so that it is not copied on return.
             if (!complete)

@@ -16,8 +16,10 @@ namespace ctopprm::scene
             std::size_t size{0};
         };
 
-        /// The point of segment a-b closest to the origin; \p kept gets the vertices that span it.
-        Vector closestOnSegment(const Vector &a, const Vector &b, Simplex &kept)
+        /// The point of segment a-b closest to the origin; \p kept gets the
+        /// vertices that span it. The ends are copies: \p kept is often the
+        /// simplex they come from.
+        Vector closestOnSegment(const Vector a, const Vector b, Simplex &kept)
         {
             const Vector ab = b - a;
             const double along = -a.dot(ab);
@@ -42,7 +44,7 @@ namespace ctopprm::scene
 
         /// The point of triangle a-b-c closest to the origin, by its Voronoi
         /// regions (Ericson, Real-Time Collision Detection, 5.1.5).
-        Vector closestOnTriangle(const Vector &a, const Vector &b, const Vector &c, Simplex &kept)
+        Vector closestOnTriangle(const Vector a, const Vector b, const Vector c, Simplex &kept)
         {
             const Vector ab = b - a;
             const Vector ac = c - a;

@@ -1,5 +1,7 @@
 #include "scene/StateHull.h"
 
+#include "scene/HullDistance.h"
+
 #include <ctopprm/HullValidator.h>
 
 #include <array>
@@ -8,6 +10,8 @@
 
 namespace ctopprm::scene
 {
+    static_assert(HullValidator::maxStates <= maxHullPoints, "every hull a validator is asked about fits the world's");
+
     bool stateHullFree(const ompl::base::SpaceInformation &si, const CollisionWorld &world,
                        const RobotPosition &position, const ompl::base::State *const *states, std::size_t count,
                        double radius, const char *caller)
