@@ -41,24 +41,41 @@ namespace ctopprm
             return result;
         }
 
+        /// A second shortening of a round, and a length none of its results
+        /// is shorter than (0 when nothing better is known).
+        struct Reshortening
+        {
+            Shortening shorten;
+            double (*lowerBound)(const ompl::geometric::PathGeometric &, double uvdResolution);
+        };
+
+        double noLowerBound(const ompl::geometric::PathGeometric &, double)
+        {
+            return 0.0;
+        }
+
         /// A class is never pruned because the pull stopped short of its
         /// shortest path: the paths beyond the bound are given \p again
-        /// first.
-        void shortenTheLongAgain(std::vector<ompl::geometric::PathGeometric> &paths, double kappaS, Shortening again,
-                                 double uvdResolution, const ompl::base::PlannerTerminationCondition &ptc)
+        /// first, but for those it cannot bring back under the bound, which
+        /// the prune drops whether shortened again or not.
+        void shortenTheLongAgain(std::vector<ompl::geometric::PathGeometric> &paths, double kappaS,
+                                 const Reshortening &again, double uvdResolution,
+                                 const ompl::base::PlannerTerminationCondition &ptc)
         {
             if (paths.empty())
                 return;
             const double bound = kappaS * shortestLength(paths);
+            // The slack covers the rounding of the two ways a length is summed.
+            const double hopeless = bound * (1.0 + 1e-9);
             std::vector<std::size_t> beyond;
             for (std::size_t i = 0; i < paths.size(); ++i)
-                if (paths[i].length() > bound)
+                if (paths[i].length() > bound && again.lowerBound(paths[i], uvdResolution) <= hopeless)
                     beyond.push_back(i);
             std::vector<ompl::geometric::PathGeometric> beyondPaths;
             beyondPaths.reserve(beyond.size());
             for (const auto i : beyond)
                 appendMoved(beyondPaths, paths[i]);
-            auto shortened = again(beyondPaths, uvdResolution, ptc);
+            auto shortened = again.shorten(beyondPaths, uvdResolution, ptc);
             // An interrupted shortening leaves the rest as they were.
             for (std::size_t k = 0; k < beyond.size(); ++k)
                 swapStates(paths[beyond[k]], k < shortened.size() ? shortened[k] : beyondPaths[k]);
@@ -289,7 +306,8 @@ namespace ctopprm
             // in 98 runs of 100 instead of 66 (docs/benchmarks.md, "Cut
             // corners").
             const Shortening shorten = round > 1 ? tightenEach : pullEach;
-            const Shortening again = round > 1 ? tightenEach : cutCornersEach;
+            const Reshortening again = round > 1 ? Reshortening{tightenEach, noLowerBound}
+                                                 : Reshortening{cutCornersEach, cutCornersLowerBound};
             auto shortened = shorten(*input, settings.uvdResolution, ptc);
             if (ptc)
                 return stoppedEarly();

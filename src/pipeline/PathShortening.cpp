@@ -416,6 +416,41 @@ namespace ctopprm
         return cut(path, uvdResolution, ptc, std::nullopt, unused);
     }
 
+    double cutCornersLowerBound(const ompl::geometric::PathGeometric &path, double uvdResolution)
+    {
+        const std::size_t n = path.getStateCount();
+        if (n < 3)
+            return path.length();
+        const auto &si = *path.getSpaceInformation();
+        std::vector<double> lengths(n - 1);
+        for (std::size_t i = 0; i + 1 < n; ++i)
+            lengths[i] = si.distance(path.getState(static_cast<unsigned int>(i)),
+                                     path.getState(static_cast<unsigned int>(i + 1)));
+        // Corner j is kept or cut, never dropped, when the state kept before
+        // it is at least uvdResolution away: the segment before it is at
+        // least twice as long (the state kept lies on its first half, or
+        // within uvdResolution of its first vertex when that was dropped).
+        // The margin covers the rounding of the cut's fractions.
+        const double keptPast = 2.0 * uvdResolution * (1.0 + 1e-6);
+        auto neverDropped = [&](std::size_t j) { return j == 0 || j == n - 1 || lengths[j - 1] >= keptPast; };
+        ompl::base::State *last = si.cloneState(path.getState(0));
+        ompl::base::State *midpoint = si.allocState();
+        double bound = 0.0;
+        for (std::size_t i = 0; i + 1 < n; ++i)
+        {
+            if (!neverDropped(i) || !neverDropped(i + 1))
+                continue;
+            si.getStateSpace()->interpolate(path.getState(static_cast<unsigned int>(i)),
+                                            path.getState(static_cast<unsigned int>(i + 1)), 0.5, midpoint);
+            bound += si.distance(last, midpoint);
+            std::swap(last, midpoint);
+        }
+        bound += si.distance(last, path.getState(static_cast<unsigned int>(n - 1)));
+        si.freeState(last);
+        si.freeState(midpoint);
+        return bound;
+    }
+
     std::vector<ompl::geometric::PathGeometric> cutCornersEach(const std::vector<ompl::geometric::PathGeometric> &paths,
                                                                double uvdResolution,
                                                                const ompl::base::PlannerTerminationCondition &ptc)

@@ -60,6 +60,20 @@ namespace ctopprm
     ompl::geometric::PathGeometric cutCorners(const ompl::geometric::PathGeometric &path, double uvdResolution,
                                               const ompl::base::PlannerTerminationCondition &ptc);
 
+    /// A length that no cutCorners(\p path, \p uvdResolution) is shorter
+    /// than (where interpolate() follows a shortest path, as in real vector
+    /// spaces): the polyline from the first state through the midpoints of
+    /// the segments that the cut keeps to the last. A cut stops at the
+    /// segments' midpoints, so the result keeps a piece of each segment
+    /// around its midpoint, unless a vertex beside it may be dropped: only
+    /// one within \p uvdResolution of the state kept before it, which takes
+    /// a segment before it shorter than 2 x \p uvdResolution.
+    ///
+    /// Why: the first filtering round cuts the corners of the paths beyond
+    /// its bound to see whether they come back under it; on the building
+    /// this bound shows 85 % of them never will, without a check.
+    double cutCornersLowerBound(const ompl::geometric::PathGeometric &path, double uvdResolution);
+
     /// cutCorners() on each path, sharing the cuts of common prefixes, and
     /// of common suffixes from a corner with the same state kept before it,
     /// as pullEach() shares anchors.

@@ -331,35 +331,48 @@ TEST(PathShortening, CertifiedHullsGiveThePathsOfPointByPointWithFewerMotionChec
     EXPECT_GT(threadCheckCounts().hulls, hullsBefore);
 }
 
-TEST(PathShortening, CertifiedHullsNeverChangeAPullOrACut)
+namespace
 {
-    // Random zigzags among three rectangles: with every certificate the
-    // rectangle validator gives, each pull and cut is the one point by point.
-    const std::vector<test::Rect> boxes{{1.0, 1.0, 1.6, 2.6}, {2.4, 0.4, 3.0, 2.0}, {3.6, 1.6, 4.2, 3.4}};
-    const auto plain = test::planarWorld(5, 4, boxes, 0.005);
-    const auto certified = test::planarWorld(5, 4, boxes, 0.005);
-    certified->setMotionValidator(std::make_shared<RectangleHullValidator>(certified, boxes));
-    ompl::RNG rng(11);
-    int compared = 0;
-    for (int trial = 0; trial < 200; ++trial)
+    const std::vector<test::Rect> threeRectangles{{1.0, 1.0, 1.6, 2.6}, {2.4, 0.4, 3.0, 2.0}, {3.6, 1.6, 4.2, 3.4}};
+
+    /// A free zigzag across the 5 x 4 world of \p si from x = 0.2 to beyond
+    /// x = 4.4, each step right drawn from [minStep, maxStep] until the
+    /// segment to it is free; empty when one could not be drawn.
+    std::vector<std::pair<double, double>> randomFreeZigzag(ompl::RNG &rng, const ompl::base::SpaceInformationPtr &si,
+                                                            double minStep, double maxStep)
     {
-        // Each vertex drawn until the segment to it is free.
         std::vector<std::pair<double, double>> zigzag{{0.2, rng.uniformReal(0.2, 3.8)}};
         while (zigzag.back().first < 4.4)
         {
             bool extended = false;
             for (int attempt = 0; attempt < 50 && !extended; ++attempt)
             {
-                const std::pair<double, double> next{std::min(4.8, zigzag.back().first + rng.uniformReal(0.2, 0.9)),
-                                                     rng.uniformReal(0.1, 3.9)};
-                extended = test::polyline(plain, {zigzag.back(), next}).check();
+                const std::pair<double, double> next{
+                    std::min(4.8, zigzag.back().first + rng.uniformReal(minStep, maxStep)), rng.uniformReal(0.1, 3.9)};
+                extended = test::polyline(si, {zigzag.back(), next}).check();
                 if (extended)
                     zigzag.push_back(next);
             }
             if (!extended)
-                break;
+                return {};
         }
-        if (zigzag.back().first < 4.4)
+        return zigzag;
+    }
+} // namespace
+
+TEST(PathShortening, CertifiedHullsNeverChangeAPullOrACut)
+{
+    // Random zigzags among three rectangles: with every certificate the
+    // rectangle validator gives, each pull and cut is the one point by point.
+    const auto plain = test::planarWorld(5, 4, threeRectangles, 0.005);
+    const auto certified = test::planarWorld(5, 4, threeRectangles, 0.005);
+    certified->setMotionValidator(std::make_shared<RectangleHullValidator>(certified, threeRectangles));
+    ompl::RNG rng(11);
+    int compared = 0;
+    for (int trial = 0; trial < 200; ++trial)
+    {
+        const auto zigzag = randomFreeZigzag(rng, plain, 0.2, 0.9);
+        if (zigzag.empty())
             continue;
         ++compared;
         SCOPED_TRACE(trial);
@@ -368,4 +381,61 @@ TEST(PathShortening, CertifiedHullsNeverChangeAPullOrACut)
         expectSamePaths(cutCorners(test::polyline(certified, zigzag), 0.05, never), cutCorners(path, 0.05, never));
     }
     EXPECT_GT(compared, 100);
+}
+
+TEST(PathShortening, CutsAFreeCornerDownToItsLowerBound)
+{
+    // A free corner is cut to within a step (Delta d) of the segments'
+    // midpoints: the bound is the polyline through them.
+    const auto si = test::planarWorld(5, 4, {});
+    const auto zigzag = test::polyline(si, {{0, 0}, {1, 3}, {2, 0}});
+    const double throughMidpoints = 2 * std::hypot(0.5, 1.5) + 1.0;
+    EXPECT_NEAR(cutCornersLowerBound(zigzag, 0.1), throughMidpoints, 1e-12);
+    const double cut = cutCorners(zigzag, 0.1, never).length();
+    EXPECT_GE(cut, throughMidpoints);
+    EXPECT_LT(cut, throughMidpoints + 2 * 0.1);
+}
+
+TEST(PathShortening, LowerBoundLeavesOutTheMidpointsBesideADroppedVertex)
+{
+    // A U-turn with a 0.19 m leg (Delta d 0.1): the first corner is cut to
+    // (1, 0) and (2, 0.095), within 0.1 of the second, which is dropped;
+    // the result misses the last leg's midpoint (1, 0.19) and is shorter
+    // than the polyline through every midpoint.
+    const auto si = test::planarWorld(5, 4, {});
+    const auto uTurn = test::polyline(si, {{0, 0}, {2, 0}, {2, 0.19}, {0, 0.19}});
+    const auto cut = cutCorners(uTurn, 0.1, never);
+    ASSERT_EQ(cut.getStateCount(), 4u);
+    const double everyMidpoint = 1.0 + 2.0 * std::hypot(1.0, 0.095) + 1.0;
+    EXPECT_LT(cut.length(), everyMidpoint - 1e-3);
+    EXPECT_NEAR(cutCornersLowerBound(uTurn, 0.1), 1.0 + std::hypot(1.0, 0.19), 1e-12);
+    EXPECT_GE(cut.length(), cutCornersLowerBound(uTurn, 0.1));
+}
+
+TEST(PathShortening, NoCutIsShorterThanItsLowerBound)
+{
+    // Random zigzags among rectangles with steps from a fifth of Delta d
+    // to ten times it: corners cut part way, cut to the midpoints, dropped.
+    const auto si = test::planarWorld(5, 4, threeRectangles, 0.005);
+    ompl::RNG rng(5);
+    int compared = 0;
+    int tight = 0;
+    for (int trial = 0; trial < 400; ++trial)
+    {
+        const auto zigzag = randomFreeZigzag(rng, si, 0.02, 1.0);
+        if (zigzag.empty())
+            continue;
+        ++compared;
+        SCOPED_TRACE(trial);
+        const auto path = test::polyline(si, zigzag);
+        const double bound = cutCornersLowerBound(path, 0.1);
+        const double cut = cutCorners(path, 0.1, never).length();
+        EXPECT_GE(cut, bound - 1e-9);
+        EXPECT_LE(bound, path.length() + 1e-9);
+        if (bound > 0.8 * cut)
+            ++tight;
+    }
+    EXPECT_GT(compared, 200);
+    // The bound is of use: most cuts come within a quarter of it.
+    EXPECT_GT(tight, compared / 2);
 }
