@@ -11,11 +11,12 @@ namespace ctopprm
 {
     namespace
     {
-        /// Best first: the partial path of least length is extended next, so
+        /// Best first: the partial path with the least length of a complete
+        /// path through it (its length and remaining()) is extended next, so
         /// the paths come out shortest first and a search stopped at its cap
         /// keeps the shortest ones, not those of the first branches tried (a
         /// depth-first search capped at 500 paths on the poles kept few
-        /// classes). A partial path's length never falls as it grows.
+        /// classes). That least length never falls as a partial path grows.
         class Search
         {
         public:
@@ -30,7 +31,8 @@ namespace ctopprm
                 open_.clear();
                 nodes_.clear();
                 beam_ = beamPerPath * std::max<std::size_t>(limit, 1);
-                push(Node{start, none, nullptr, 0.0, paths_.startState, 0});
+                const Node root{start, none, nullptr, 0.0, paths_.startState, 0};
+                push(root, remaining(root));
                 while (!open_.empty() && found.size() < limit && !stop_.fired())
                 {
                     std::pop_heap(open_.begin(), open_.end(), later);
@@ -59,7 +61,8 @@ namespace ctopprm
                 const ompl::base::State *from; ///< the last portal (with portals)
                 int revisits;                  ///< vertices on it twice
             };
-            /// (length, node index): ties go to the node made first, so the search repeats.
+            /// (least length of a start-goal path through it, node index):
+            /// ties go to the node made first, so the search repeats.
             using Entry = std::pair<double, std::size_t>;
 
             static bool later(const Entry &a, const Entry &b) { return a > b; }
@@ -82,10 +85,27 @@ namespace ctopprm
                 std::make_heap(open_.begin(), open_.end(), later);
             }
 
-            void push(const Node &node)
+            /// What any path through \p node adds to its length at least:
+            /// the straight distance from its last portal to the goal, where
+            /// the graph has portals (A*'s estimate: it never overestimates,
+            /// and it falls along an edge by no more than the edge adds, so
+            /// the paths still come out shortest first). Partial paths that
+            /// head away from the goal are extended later or, past the bound,
+            /// never, and no longer crowd the beam: the poles' search took
+            /// 0.66 ms instead of 0.94, poles1's 0.11 instead of 0.65, with
+            /// a class more in 8 of 600 poles and building runs, one fewer in
+            /// one (docs/benchmarks.md, "Session 13").
+            double remaining(const Node &node) const
+            {
+                if (node.vertex == goal_ || node.from == nullptr || paths_.goalState == nullptr)
+                    return 0.0;
+                return paths_.si->distance(node.from, paths_.goalState);
+            }
+
+            void push(const Node &node, double atLeast)
             {
                 nodes_.push_back(node);
-                open_.emplace_back(node.length, nodes_.size() - 1);
+                open_.emplace_back(atLeast, nodes_.size() - 1);
                 std::push_heap(open_.begin(), open_.end(), later);
             }
 
@@ -134,11 +154,16 @@ namespace ctopprm
                     if (visits >= 2 || (revisit && node.revisits >= revisitsAllowed) ||
                         std::find(usedEdges_.begin(), usedEdges_.end(), edge) != usedEdges_.end())
                         continue;
-                    const double length = extended(node, e, next);
-                    if (length > maxLength_)
+                    const Node extension{next,
+                                         at,
+                                         edge,
+                                         extended(node, e, next),
+                                         edge->portal ? edge->portal->get() : nullptr,
+                                         node.revisits + (revisit ? 1 : 0)};
+                    const double atLeast = extension.length + remaining(extension);
+                    if (atLeast > maxLength_)
                         continue;
-                    push(Node{next, at, edge, length, edge->portal ? edge->portal->get() : nullptr,
-                              node.revisits + (revisit ? 1 : 0)});
+                    push(extension, atLeast);
                 }
             }
 

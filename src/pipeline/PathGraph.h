@@ -64,7 +64,8 @@ namespace ctopprm
 
     /// findDistinctPaths of Algorithm 1: a search for the paths (as \p
     /// revisits says) from \p graph's start to its goal no longer than \p
-    /// maxLength, shortest first (best first, where the paper searches depth
+    /// maxLength, shortest first (best first, A* with the straight distance
+    /// to the goal where the graph has portals, where the paper searches depth
     /// first: a cap of maxPaths then keeps the shortest paths rather than those
     /// of the first branches; docs/algorithm.md). A path's visited set is its
     /// own, so a vertex is reused on other paths; reaching the goal ends a

@@ -193,3 +193,32 @@ TEST(PathGraph, ReturnsThePathsShortestFirstSoACapKeepsTheShortest)
     EXPECT_EQ(one[0].vertices, (std::vector<std::size_t>{0, 2, 1}));
     EXPECT_DOUBLE_EQ(one[0].length, 2.0);
 }
+
+TEST(PathGraph, ReachesTheGoalPastManyBranchesAwayFromIt)
+{
+    //  Twelve dead ends one metre behind the start (portals at x = -1) and
+    //  one way to the goal through vertex 2 (portals at x = 3 and x = 6,
+    //  the goal at x = 8). Asked for one path, the search keeps 8 partial
+    //  paths: ordered by their length alone, the dead ends (1 m) crowd out
+    //  the way to the goal (3 m); with the distance still to go they do not.
+    const auto si = test::planarWorld(20, 20, {});
+    const auto points = test::polyline(si, {{0, 0}, {8, 0}, {3, 0}, {6, 0}, {-1, 0}});
+    PathGraph g;
+    g.graph = PathGraph::Graph(15);
+    g.start = 0;
+    g.goal = 1;
+    g.si = si;
+    g.startState = points.getState(0);
+    g.goalState = points.getState(1);
+    auto portal = [&](unsigned int i) {
+        return std::make_shared<ompl::base::ScopedState<>>(si->getStateSpace(), points.getState(i));
+    };
+    boost::add_edge(0, 2, PathGraphEdge{nullptr, 3.0, portal(2)}, g.graph);
+    boost::add_edge(2, 1, PathGraphEdge{nullptr, 5.0, portal(3)}, g.graph);
+    for (std::size_t deadEnd = 3; deadEnd < 15; ++deadEnd)
+        boost::add_edge(0, deadEnd, PathGraphEdge{nullptr, 1.0, portal(4)}, g.graph);
+    const auto paths = findGraphPaths(g, 100.0, 1, Revisits::none, never);
+    ASSERT_EQ(paths.size(), 1u);
+    EXPECT_EQ(paths[0].vertices, (std::vector<std::size_t>{0, 2, 1}));
+    EXPECT_DOUBLE_EQ(paths[0].length, 8.0);
+}
