@@ -38,6 +38,39 @@ namespace
         return g;
     }
 
+    /// A path graph whose edges have portals: start 0 and goal 1 at places
+    /// 0 and 1 of a plane, each portal at one of the places.
+    class PortalGraph
+    {
+    public:
+        PortalGraph(std::size_t vertices, const std::vector<std::pair<double, double>> &places)
+            : si_(test::planarWorld(20, 20, {})), places_(test::polyline(si_, places))
+        {
+            graph.graph = PathGraph::Graph(vertices);
+            graph.start = 0;
+            graph.goal = 1;
+            graph.si = si_;
+            graph.startState = places_.getState(0);
+            graph.goalState = places_.getState(1);
+        }
+
+        /// An edge whose path is of \p length, with its portal at place \p portal.
+        void addEdge(std::size_t a, std::size_t b, double length, unsigned int portal)
+        {
+            boost::add_edge(a, b,
+                            PathGraphEdge{nullptr, length,
+                                          std::make_shared<ompl::base::ScopedState<>>(si_->getStateSpace(),
+                                                                                      places_.getState(portal))},
+                            graph.graph);
+        }
+
+        PathGraph graph;
+
+    private:
+        ompl::base::SpaceInformationPtr si_;
+        ompl::geometric::PathGeometric places_; ///< holds the query's states
+    };
+
     std::multiset<std::vector<std::size_t>> routes(const std::vector<GraphPath> &paths)
     {
         std::multiset<std::vector<std::size_t>> r;
@@ -86,25 +119,14 @@ TEST(PathGraph, MeasuresAGraphWithPortalsThroughThem)
 {
     //  start (0,0) - vertex 2 - goal (4,0); the edge paths detour through
     //  a far vertex (lengths 10 each), their portals lie on the straight line.
-    const auto si = test::planarWorld(10, 10, {});
-    const auto points = test::polyline(si, {{0, 0}, {4, 0}, {1, 0}, {3, 0}});
-    PathGraph g;
-    g.graph = PathGraph::Graph(3);
-    g.start = 0;
-    g.goal = 1;
-    g.si = si;
-    g.startState = points.getState(0);
-    g.goalState = points.getState(1);
-    auto portal = [&](unsigned int i) {
-        return std::make_shared<ompl::base::ScopedState<>>(si->getStateSpace(), points.getState(i));
-    };
-    boost::add_edge(0, 2, PathGraphEdge{nullptr, 10.0, portal(2)}, g.graph);
-    boost::add_edge(2, 1, PathGraphEdge{nullptr, 10.0, portal(3)}, g.graph);
+    PortalGraph g(3, {{0, 0}, {4, 0}, {1, 0}, {3, 0}});
+    g.addEdge(0, 2, 10.0, 2);
+    g.addEdge(2, 1, 10.0, 3);
     // Through the portals: 1 + 2 + 1 = 4, not 20.
-    const auto paths = findGraphPaths(g, 4.5, 10, Revisits::none, never);
+    const auto paths = findGraphPaths(g.graph, 4.5, 10, Revisits::none, never);
     ASSERT_EQ(paths.size(), 1u);
     EXPECT_DOUBLE_EQ(paths[0].length, 4.0);
-    EXPECT_TRUE(findGraphPaths(g, 3.9, 10, Revisits::none, never).empty());
+    EXPECT_TRUE(findGraphPaths(g.graph, 3.9, 10, Revisits::none, never).empty());
 }
 
 TEST(PathGraph, StopsAtTheRawPathLimit)
@@ -201,23 +223,12 @@ TEST(PathGraph, ReachesTheGoalPastManyBranchesAwayFromIt)
     //  the goal at x = 8). Asked for one path, the search keeps 8 partial
     //  paths: ordered by their length alone, the dead ends (1 m) crowd out
     //  the way to the goal (3 m); with the distance still to go they do not.
-    const auto si = test::planarWorld(20, 20, {});
-    const auto points = test::polyline(si, {{0, 0}, {8, 0}, {3, 0}, {6, 0}, {-1, 0}});
-    PathGraph g;
-    g.graph = PathGraph::Graph(15);
-    g.start = 0;
-    g.goal = 1;
-    g.si = si;
-    g.startState = points.getState(0);
-    g.goalState = points.getState(1);
-    auto portal = [&](unsigned int i) {
-        return std::make_shared<ompl::base::ScopedState<>>(si->getStateSpace(), points.getState(i));
-    };
-    boost::add_edge(0, 2, PathGraphEdge{nullptr, 3.0, portal(2)}, g.graph);
-    boost::add_edge(2, 1, PathGraphEdge{nullptr, 5.0, portal(3)}, g.graph);
+    PortalGraph g(15, {{0, 0}, {8, 0}, {3, 0}, {6, 0}, {-1, 0}});
+    g.addEdge(0, 2, 3.0, 2);
+    g.addEdge(2, 1, 5.0, 3);
     for (std::size_t deadEnd = 3; deadEnd < 15; ++deadEnd)
-        boost::add_edge(0, deadEnd, PathGraphEdge{nullptr, 1.0, portal(4)}, g.graph);
-    const auto paths = findGraphPaths(g, 100.0, 1, Revisits::none, never);
+        g.addEdge(0, deadEnd, 1.0, 4);
+    const auto paths = findGraphPaths(g.graph, 100.0, 1, Revisits::none, never);
     ASSERT_EQ(paths.size(), 1u);
     EXPECT_EQ(paths[0].vertices, (std::vector<std::size_t>{0, 2, 1}));
     EXPECT_DOUBLE_EQ(paths[0].length, 8.0);

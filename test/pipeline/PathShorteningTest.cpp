@@ -358,6 +358,27 @@ namespace
         }
         return zigzag;
     }
+
+    /// Calls \p visit(zigzag) for each of \p trials random free zigzags
+    /// (randomFreeZigzag(), drawn with \p seed) that could be drawn, and
+    /// returns how many could.
+    template <typename Visit>
+    int forEachRandomFreeZigzag(std::uint32_t seed, const ompl::base::SpaceInformationPtr &si, int trials,
+                                double minStep, double maxStep, Visit &&visit)
+    {
+        ompl::RNG rng(seed);
+        int drawn = 0;
+        for (int trial = 0; trial < trials; ++trial)
+        {
+            const auto zigzag = randomFreeZigzag(rng, si, minStep, maxStep);
+            if (zigzag.empty())
+                continue;
+            ++drawn;
+            SCOPED_TRACE(trial);
+            visit(zigzag);
+        }
+        return drawn;
+    }
 } // namespace
 
 TEST(PathShortening, CertifiedHullsNeverChangeAPullOrACut)
@@ -367,19 +388,11 @@ TEST(PathShortening, CertifiedHullsNeverChangeAPullOrACut)
     const auto plain = test::planarWorld(5, 4, threeRectangles, 0.005);
     const auto certified = test::planarWorld(5, 4, threeRectangles, 0.005);
     certified->setMotionValidator(std::make_shared<RectangleHullValidator>(certified, threeRectangles));
-    ompl::RNG rng(11);
-    int compared = 0;
-    for (int trial = 0; trial < 200; ++trial)
-    {
-        const auto zigzag = randomFreeZigzag(rng, plain, 0.2, 0.9);
-        if (zigzag.empty())
-            continue;
-        ++compared;
-        SCOPED_TRACE(trial);
+    const int compared = forEachRandomFreeZigzag(11, plain, 200, 0.2, 0.9, [&](const auto &zigzag) {
         const auto path = test::polyline(plain, zigzag);
         expectSamePaths(shortenPath(test::polyline(certified, zigzag), 0.05, never), shortenPath(path, 0.05, never));
         expectSamePaths(cutCorners(test::polyline(certified, zigzag), 0.05, never), cutCorners(path, 0.05, never));
-    }
+    });
     EXPECT_GT(compared, 100);
 }
 
@@ -417,16 +430,8 @@ TEST(PathShortening, NoCutIsShorterThanItsLowerBound)
     // Random zigzags among rectangles with steps from a fifth of Delta d
     // to ten times it: corners cut part way, cut to the midpoints, dropped.
     const auto si = test::planarWorld(5, 4, threeRectangles, 0.005);
-    ompl::RNG rng(5);
-    int compared = 0;
     int tight = 0;
-    for (int trial = 0; trial < 400; ++trial)
-    {
-        const auto zigzag = randomFreeZigzag(rng, si, 0.02, 1.0);
-        if (zigzag.empty())
-            continue;
-        ++compared;
-        SCOPED_TRACE(trial);
+    const int compared = forEachRandomFreeZigzag(5, si, 400, 0.02, 1.0, [&](const auto &zigzag) {
         const auto path = test::polyline(si, zigzag);
         const double bound = cutCornersLowerBound(path, 0.1);
         const double cut = cutCorners(path, 0.1, never).length();
@@ -434,7 +439,7 @@ TEST(PathShortening, NoCutIsShorterThanItsLowerBound)
         EXPECT_LE(bound, path.length() + 1e-9);
         if (bound > 0.8 * cut)
             ++tight;
-    }
+    });
     EXPECT_GT(compared, 200);
     // The bound is of use: most cuts come within a quarter of it.
     EXPECT_GT(tight, compared / 2);
