@@ -92,9 +92,9 @@ namespace ctopprm
             /// the paths still come out shortest first). Partial paths that
             /// head away from the goal are extended later or, past the bound,
             /// never, and no longer crowd the beam: the poles' search took
-            /// 0.66 ms instead of 0.94, poles1's 0.11 instead of 0.65, with
-            /// a class more in 8 of 600 poles and building runs, one fewer in
-            /// one (docs/benchmarks.md, "Session 13").
+            /// 0.66 ms instead of 0.96, poles1's 0.12 instead of 0.73 (medians
+            /// of 100 runs), with a class more in 8 of 600 poles and building
+            /// runs, one fewer in one (docs/benchmarks.md, "Session 13").
             double remaining(const Node &node) const
             {
                 if (node.vertex == goal_ || node.from == nullptr || paths_.goalState == nullptr)
