@@ -93,8 +93,9 @@ namespace ctopprm
             /// head away from the goal are extended later or, past the bound,
             /// never, and no longer crowd the beam: the poles' search took
             /// 0.66 ms instead of 0.96, poles1's 0.12 instead of 0.73 (medians
-            /// of 100 runs), with a class more in 8 of 600 poles and building
-            /// runs, one fewer in one (docs/benchmarks.md, "Session 13").
+            /// of 100 runs); 16 of 600 poles and building runs returned other
+            /// paths, 8 with a class more, one with one fewer
+            /// (docs/benchmarks.md, "Session 13").
             double remaining(const Node &node) const
             {
                 if (node.vertex == goal_ || node.from == nullptr || paths_.goalState == nullptr)
