@@ -98,7 +98,8 @@ namespace ctopprm
             /// (docs/benchmarks.md, "Session 13").
             double remaining(const Node &node) const
             {
-                if (node.vertex == goal_ || node.from == nullptr || paths_.goalState == nullptr)
+                // As extended(): without the space information the lengths are the edges'.
+                if (node.vertex == goal_ || node.from == nullptr || paths_.si == nullptr || paths_.goalState == nullptr)
                     return 0.0;
                 return paths_.si->distance(node.from, paths_.goalState);
             }

@@ -157,8 +157,10 @@ namespace ctopprm
                                 continue;
                             }
                             // Halve the refused fan while its first part is
-                            // certified: a certificate costs less than the
-                            // motions it stands for.
+                            // certified: with the discrete check a certificate
+                            // costs less than the motions it stands for (the
+                            // building 51.9 -> 47.2 ms); with the exact check
+                            // it costs 1-3 % (docs/benchmarks.md, "Session 13").
                             std::size_t refused = end;
                             while (refused >= reach + 2 * minFanPoints)
                             {
