@@ -272,10 +272,15 @@ namespace ctopprm
         {
             const auto &si = path.getSpaceInformation();
             const std::size_t n = path.getStateCount();
-            if (n < 3)
-                return path;
-            const auto &space = si->getStateSpace();
+            // One named result on every return, so that it is not copied
+            // (PathGeometric has no move constructor).
             ompl::geometric::PathGeometric result(si);
+            if (n < 3)
+            {
+                result = path;
+                return result;
+            }
+            const auto &space = si->getStateSpace();
             // Corners 1..first-1 are the earlier path's.
             std::size_t first = 1;
             if (earlier && earlier->commonStates >= 3)
