@@ -143,6 +143,65 @@ namespace ctopprm
             return sum;
         }
 
+        /// Whether two paths have the same states, byte for byte in the
+        /// space's serialization; false in a space that has none (OMPL's
+        /// default serialization is empty, so it cannot tell states apart).
+        class SameStates
+        {
+        public:
+            explicit SameStates(const ompl::base::StateSpace &space)
+                : space_(space), bytes_(space.getSerializationLength()), a_(bytes_), b_(bytes_)
+            {}
+
+            bool operator()(const ompl::geometric::PathGeometric &a, const ompl::geometric::PathGeometric &b)
+            {
+                if (bytes_ == 0 || a.getStateCount() != b.getStateCount())
+                    return false;
+                for (unsigned int i = 0; i < a.getStateCount(); ++i)
+                {
+                    space_.serialize(a_.data(), a.getState(i));
+                    space_.serialize(b_.data(), b.getState(i));
+                    if (a_ != b_)
+                        return false;
+                }
+                return true;
+            }
+
+        private:
+            const ompl::base::StateSpace &space_;
+            std::size_t bytes_;
+            std::vector<unsigned char> a_;
+            std::vector<unsigned char> b_;
+        };
+
+        /// For each candidate, the first in \p order with the same states
+        /// (itself when none is). Such twins have the same length, so only
+        /// runs of one length in \p order are compared.
+        std::vector<std::size_t> firstTwins(const std::vector<Candidate> &candidates,
+                                            const std::vector<double> &lengths, const std::vector<std::size_t> &order)
+        {
+            std::vector<std::size_t> twin(candidates.size());
+            std::iota(twin.begin(), twin.end(), std::size_t{0});
+            if (candidates.empty())
+                return twin;
+            SameStates same(*candidates.front().path.getSpaceInformation()->getStateSpace());
+            for (std::size_t run = 0; run < order.size();)
+            {
+                std::size_t end = run + 1;
+                while (end < order.size() && lengths[order[end]] == lengths[order[run]])
+                    ++end;
+                for (std::size_t i = run + 1; i < end; ++i)
+                    for (std::size_t j = run; j < i; ++j)
+                        if (twin[order[j]] == order[j] && same(candidates[order[i]].path, candidates[order[j]].path))
+                        {
+                            twin[order[i]] = order[j];
+                            break;
+                        }
+                run = end;
+            }
+            return twin;
+        }
+
         /// The candidates shortest first, each kept unless it is deformable
         /// into one kept before it (in full for the \p walkNearest kept
         /// paths nearest it, by equal fractions for the others); a kept
@@ -169,6 +228,20 @@ namespace ctopprm
             std::iota(order.begin(), order.end(), std::size_t{0});
             std::stable_sort(order.begin(), order.end(),
                              [&](std::size_t x, std::size_t y) { return lengths[x] < lengths[y]; });
+            // Many raw paths pull to the same path (on the poles 45 % of the
+            // first round's candidates have an earlier twin, next to it in
+            // the order): with no class kept since its first twin, a twin's
+            // profile, nearest kept paths and answers are its first twin's,
+            // and it is deformable into the class its first twin joined or
+            // into the first twin itself, kept last (every chord between
+            // twins has length 0; what was tested before it answered no).
+            const auto twin = firstTwins(candidates, lengths, order);
+            struct Outcome
+            {
+                std::size_t keptAfter;             ///< the number of kept paths once decided
+                std::optional<std::size_t> joined; ///< the kept path it is deformable into; none when kept
+            };
+            std::vector<std::optional<Outcome>> outcome(candidates.size());
             std::vector<std::size_t> kept;
             std::vector<ompl::geometric::PathGeometric> keptProfiles;
             keptProfiles.reserve(candidates.size());
@@ -176,41 +249,49 @@ namespace ctopprm
             for (const auto index : order)
             {
                 auto &candidate = candidates[index];
-                auto profile = profileOf(candidate.path);
-                nearest.clear();
-                for (std::size_t k = 0; k < kept.size(); ++k)
-                    if (!(candidate.earlier && candidates[kept[k]].earlier))
-                        nearest.emplace_back(profileDistance(profile, keptProfiles[k]), k);
-                std::sort(nearest.begin(), nearest.end());
+                const auto &first = outcome[twin[index]];
                 std::optional<std::size_t> same;
-                for (std::size_t tried = 0; tried < nearest.size(); ++tried)
+                if (twin[index] != index && first && first->keptAfter == kept.size() &&
+                    !(candidate.earlier && candidates[twin[index]].earlier))
+                    same = first->joined ? *first->joined : kept.size() - 1;
+                else
                 {
-                    const std::size_t k = nearest[tried].second;
-                    const auto &other = candidates[kept[k]].path;
-                    const auto deformable = tried < walkNearest
-                                                ? uvdDeformable(candidate.path, other, uvdResolution, ptc)
-                                                : uvdEqualFractionsFree(candidate.path, other, uvdResolution, ptc);
-                    statistics.add(Statistic::uvdChecks, 1);
-                    if (!deformable)
-                        break;
-                    if (*deformable)
+                    auto profile = profileOf(candidate.path);
+                    nearest.clear();
+                    for (std::size_t k = 0; k < kept.size(); ++k)
+                        if (!(candidate.earlier && candidates[kept[k]].earlier))
+                            nearest.emplace_back(profileDistance(profile, keptProfiles[k]), k);
+                    std::sort(nearest.begin(), nearest.end());
+                    for (std::size_t tried = 0; tried < nearest.size(); ++tried)
                     {
-                        same = k;
+                        const std::size_t k = nearest[tried].second;
+                        const auto &other = candidates[kept[k]].path;
+                        const auto deformable = tried < walkNearest
+                                                    ? uvdDeformable(candidate.path, other, uvdResolution, ptc)
+                                                    : uvdEqualFractionsFree(candidate.path, other, uvdResolution, ptc);
+                        statistics.add(Statistic::uvdChecks, 1);
+                        if (!deformable)
+                            break;
+                        if (*deformable)
+                        {
+                            same = k;
+                            break;
+                        }
+                    }
+                    if (ptc)
                         break;
+                    if (!same)
+                    {
+                        kept.push_back(index);
+                        appendMoved(keptProfiles, profile);
                     }
                 }
-                if (ptc)
-                    break;
                 if (same)
                 {
                     auto &keptSame = candidates[kept[*same]];
                     keptSame.known = keptSame.known || candidate.known;
                 }
-                else
-                {
-                    kept.push_back(index);
-                    appendMoved(keptProfiles, profile);
-                }
+                outcome[index] = Outcome{kept.size(), same};
             }
             return kept;
         }

@@ -62,6 +62,50 @@ TEST(PathFiltering, KeepsTheShortestOfEachClass)
     EXPECT_EQ(statistics[Statistic::uvdChecks], 2.0);
 }
 
+TEST(PathFiltering, ACopyOfAKeptPathJoinsItUnasked)
+{
+    const auto si = world();
+    const auto low = test::polyline(si, {{1, 3}, {1.8, 2.2}, {6.2, 2.2}, {7, 3}});
+    const auto high = test::polyline(si, {{1, 3}, {1.8, 4.5}, {6.2, 4.5}, {7, 3}});
+    PlannerStatistics statistics;
+    const auto kept = keepDistinct({low, high, low, high}, 0.05, never, statistics);
+    ASSERT_EQ(kept.size(), 2u);
+    EXPECT_NEAR(kept[0].length(), low.length(), 1e-12);
+    EXPECT_NEAR(kept[1].length(), high.length(), 1e-12);
+    // high against low only: each copy is deformable into its first twin unasked.
+    EXPECT_EQ(statistics[Statistic::uvdChecks], 1.0);
+}
+
+TEST(PathFiltering, ACopyOfAPathJoinsTheClassThePathJoined)
+{
+    const auto si = world();
+    const auto lowLong = test::polyline(si, {{1, 3}, {1.5, 0.5}, {6.5, 0.5}, {7, 3}});
+    const auto lowShort = test::polyline(si, {{1, 3}, {1.8, 2.2}, {6.2, 2.2}, {7, 3}});
+    const auto high = test::polyline(si, {{1, 3}, {1.8, 4.5}, {6.2, 4.5}, {7, 3}});
+    PlannerStatistics statistics;
+    const auto kept = keepDistinct({lowLong, high, lowShort, lowLong}, 0.05, never, statistics);
+    ASSERT_EQ(kept.size(), 2u);
+    EXPECT_NEAR(kept[0].length(), lowShort.length(), 1e-12);
+    EXPECT_NEAR(kept[1].length(), high.length(), 1e-12);
+    // high and lowLong against lowShort; lowLong's copy joins lowShort unasked.
+    EXPECT_EQ(statistics[Statistic::uvdChecks], 2.0);
+}
+
+TEST(PathFiltering, ACopyWithANewClassKeptSinceItsTwinIsAskedAgain)
+{
+    const auto si = world();
+    // Mirror images about y = 3: one length, two classes.
+    const auto low = test::polyline(si, {{1, 3}, {1.8, 2.2}, {6.2, 2.2}, {7, 3}});
+    const auto high = test::polyline(si, {{1, 3}, {1.8, 3.8}, {6.2, 3.8}, {7, 3}});
+    ASSERT_EQ(low.length(), high.length());
+    PlannerStatistics statistics;
+    const auto kept = keepDistinct({low, high, low}, 0.05, never, statistics);
+    ASSERT_EQ(kept.size(), 2u);
+    EXPECT_EQ(uvdDeformable(kept[0], kept[1], 0.05, never), false);
+    // high against low, then the copy of low against low.
+    EXPECT_EQ(statistics[Statistic::uvdChecks], 2.0);
+}
+
 TEST(PathFiltering, ReturnsDistinctSortedShortenedPathsWithinKappaS)
 {
     const auto si = world();
