@@ -3,6 +3,8 @@
 #include "TestWorlds.h"
 #include "pipeline/Deformation.h"
 
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+
 #include <gtest/gtest.h>
 
 using namespace ctopprm;
@@ -104,6 +106,36 @@ TEST(PathFiltering, ACopyWithANewClassKeptSinceItsTwinIsAskedAgain)
     EXPECT_EQ(uvdDeformable(kept[0], kept[1], 0.05, never), false);
     // high against low, then the copy of low against low.
     EXPECT_EQ(statistics[Statistic::uvdChecks], 2.0);
+}
+
+TEST(PathFiltering, InASpaceWithoutASerializationEveryCopyIsAsked)
+{
+    // OMPL's default serialization is empty: no two states could be told apart by it.
+    class Unserialized : public ompl::base::RealVectorStateSpace
+    {
+    public:
+        Unserialized() : RealVectorStateSpace(2) {}
+        unsigned int getSerializationLength() const override { return 0; }
+        void serialize(void *, const ompl::base::State *) const override {}
+    };
+    auto space = std::make_shared<Unserialized>();
+    ompl::base::RealVectorBounds bounds(2);
+    bounds.setLow(0.0);
+    bounds.setHigh(0, 8.0);
+    bounds.setHigh(1, 6.0);
+    space->setBounds(bounds);
+    auto si = std::make_shared<ompl::base::SpaceInformation>(space);
+    si->setStateValidityChecker([](const ompl::base::State *s) {
+        const auto *v = s->as<ompl::base::RealVectorStateSpace::StateType>();
+        return !(v->values[0] > 2 && v->values[0] < 6 && v->values[1] > 2.5 && v->values[1] < 3.5);
+    });
+    si->setup();
+    const auto low = test::polyline(si, {{1, 3}, {1.8, 2.2}, {6.2, 2.2}, {7, 3}});
+    const auto high = test::polyline(si, {{1, 3}, {1.8, 4.5}, {6.2, 4.5}, {7, 3}});
+    PlannerStatistics statistics;
+    const auto kept = keepDistinct({low, high, low, high}, 0.05, never, statistics);
+    ASSERT_EQ(kept.size(), 2u);
+    EXPECT_EQ(statistics[Statistic::uvdChecks], 3.0);
 }
 
 TEST(PathFiltering, ReturnsDistinctSortedShortenedPathsWithinKappaS)
