@@ -35,6 +35,43 @@ namespace
     {
         return test::planarWorld(8, 6, {{2, 2.5, 6, 3.5}}, 0.0005);
     }
+
+    /// Below X, close to it.
+    ompl::geometric::PathGeometric lowShortPath(const ompl::base::SpaceInformationPtr &si)
+    {
+        return test::polyline(si, {{1, 3}, {1.8, 2.2}, {6.2, 2.2}, {7, 3}});
+    }
+
+    /// Below X, far from it.
+    ompl::geometric::PathGeometric lowLongPath(const ompl::base::SpaceInformationPtr &si)
+    {
+        return test::polyline(si, {{1, 3}, {1.5, 0.5}, {6.5, 0.5}, {7, 3}});
+    }
+
+    /// Above X.
+    ompl::geometric::PathGeometric highPath(const ompl::base::SpaceInformationPtr &si)
+    {
+        return test::polyline(si, {{1, 3}, {1.8, 4.5}, {6.2, 4.5}, {7, 3}});
+    }
+
+    /// Expects \p kept to have the lengths of \p expected, in order.
+    void expectLengths(const std::vector<ompl::geometric::PathGeometric> &kept,
+                       const std::vector<ompl::geometric::PathGeometric> &expected)
+    {
+        ASSERT_EQ(kept.size(), expected.size());
+        for (std::size_t i = 0; i < kept.size(); ++i)
+            EXPECT_NEAR(kept[i].length(), expected[i].length(), 1e-12) << "path " << i;
+    }
+
+    /// keepDistinct(\p paths) at Delta d = 0.05, expected to keep paths of
+    /// the lengths of \p expected; returns the UVD checks it made.
+    double checksKeeping(const std::vector<ompl::geometric::PathGeometric> &paths,
+                         const std::vector<ompl::geometric::PathGeometric> &expected)
+    {
+        PlannerStatistics statistics;
+        expectLengths(keepDistinct(paths, 0.05, never, statistics), expected);
+        return statistics[Statistic::uvdChecks];
+    }
 } // namespace
 
 TEST(PathFiltering, PrunesPathsLongerThanKappaSTimesTheShortest)
@@ -52,52 +89,30 @@ TEST(PathFiltering, PrunesPathsLongerThanKappaSTimesTheShortest)
 TEST(PathFiltering, KeepsTheShortestOfEachClass)
 {
     const auto si = world();
-    const auto lowLong = test::polyline(si, {{1, 3}, {1.5, 0.5}, {6.5, 0.5}, {7, 3}});
-    const auto lowShort = test::polyline(si, {{1, 3}, {1.8, 2.2}, {6.2, 2.2}, {7, 3}});
-    const auto high = test::polyline(si, {{1, 3}, {1.8, 4.5}, {6.2, 4.5}, {7, 3}});
-    PlannerStatistics statistics;
-    const auto kept = keepDistinct({lowLong, high, lowShort}, 0.05, never, statistics);
-    ASSERT_EQ(kept.size(), 2u);
-    EXPECT_NEAR(kept[0].length(), lowShort.length(), 1e-12);
-    EXPECT_NEAR(kept[1].length(), high.length(), 1e-12);
+    const auto lowLong = lowLongPath(si);
+    const auto lowShort = lowShortPath(si);
+    const auto high = highPath(si);
     // lowShort is checked against nothing, high against lowShort, lowLong against lowShort only.
-    EXPECT_EQ(statistics[Statistic::uvdChecks], 2.0);
+    EXPECT_EQ(checksKeeping({lowLong, high, lowShort}, {lowShort, high}), 2.0);
 }
 
-TEST(PathFiltering, ACopyOfAKeptPathJoinsItUnasked)
+TEST(PathFiltering, ACopyJoinsWhatItsFirstTwinJoinedUnasked)
 {
     const auto si = world();
-    const auto low = test::polyline(si, {{1, 3}, {1.8, 2.2}, {6.2, 2.2}, {7, 3}});
-    const auto high = test::polyline(si, {{1, 3}, {1.8, 4.5}, {6.2, 4.5}, {7, 3}});
-    PlannerStatistics statistics;
-    const auto kept = keepDistinct({low, high, low, high}, 0.05, never, statistics);
-    ASSERT_EQ(kept.size(), 2u);
-    EXPECT_NEAR(kept[0].length(), low.length(), 1e-12);
-    EXPECT_NEAR(kept[1].length(), high.length(), 1e-12);
-    // high against low only: each copy is deformable into its first twin unasked.
-    EXPECT_EQ(statistics[Statistic::uvdChecks], 1.0);
-}
-
-TEST(PathFiltering, ACopyOfAPathJoinsTheClassThePathJoined)
-{
-    const auto si = world();
-    const auto lowLong = test::polyline(si, {{1, 3}, {1.5, 0.5}, {6.5, 0.5}, {7, 3}});
-    const auto lowShort = test::polyline(si, {{1, 3}, {1.8, 2.2}, {6.2, 2.2}, {7, 3}});
-    const auto high = test::polyline(si, {{1, 3}, {1.8, 4.5}, {6.2, 4.5}, {7, 3}});
-    PlannerStatistics statistics;
-    const auto kept = keepDistinct({lowLong, high, lowShort, lowLong}, 0.05, never, statistics);
-    ASSERT_EQ(kept.size(), 2u);
-    EXPECT_NEAR(kept[0].length(), lowShort.length(), 1e-12);
-    EXPECT_NEAR(kept[1].length(), high.length(), 1e-12);
-    // high and lowLong against lowShort; lowLong's copy joins lowShort unasked.
-    EXPECT_EQ(statistics[Statistic::uvdChecks], 2.0);
+    const auto lowLong = lowLongPath(si);
+    const auto lowShort = lowShortPath(si);
+    const auto high = highPath(si);
+    // A copy of a kept path joins it: high is checked against lowShort only.
+    EXPECT_EQ(checksKeeping({lowShort, high, lowShort, high}, {lowShort, high}), 1.0);
+    // A copy of a path that joined a class joins it: high and lowLong against lowShort.
+    EXPECT_EQ(checksKeeping({lowLong, high, lowShort, lowLong}, {lowShort, high}), 2.0);
 }
 
 TEST(PathFiltering, ACopyWithANewClassKeptSinceItsTwinIsAskedAgain)
 {
     const auto si = world();
     // Mirror images about y = 3: one length, two classes.
-    const auto low = test::polyline(si, {{1, 3}, {1.8, 2.2}, {6.2, 2.2}, {7, 3}});
+    const auto low = lowShortPath(si);
     const auto high = test::polyline(si, {{1, 3}, {1.8, 3.8}, {6.2, 3.8}, {7, 3}});
     ASSERT_EQ(low.length(), high.length());
     PlannerStatistics statistics;
@@ -130,12 +145,9 @@ TEST(PathFiltering, InASpaceWithoutASerializationEveryCopyIsAsked)
         return !(v->values[0] > 2 && v->values[0] < 6 && v->values[1] > 2.5 && v->values[1] < 3.5);
     });
     si->setup();
-    const auto low = test::polyline(si, {{1, 3}, {1.8, 2.2}, {6.2, 2.2}, {7, 3}});
-    const auto high = test::polyline(si, {{1, 3}, {1.8, 4.5}, {6.2, 4.5}, {7, 3}});
-    PlannerStatistics statistics;
-    const auto kept = keepDistinct({low, high, low, high}, 0.05, never, statistics);
-    ASSERT_EQ(kept.size(), 2u);
-    EXPECT_EQ(statistics[Statistic::uvdChecks], 3.0);
+    const auto low = lowShortPath(si);
+    const auto high = highPath(si);
+    EXPECT_EQ(checksKeeping({low, high, low, high}, {low, high}), 3.0);
 }
 
 TEST(PathFiltering, ReturnsDistinctSortedShortenedPathsWithinKappaS)
@@ -176,9 +188,9 @@ TEST(PathFiltering, ReturnsNothingUnfinishedWhenStoppedAtOnce)
 TEST(PathFiltering, MergeClassesAddsNewClassesAndKeepsTheShorterPathOfAKnownOne)
 {
     const auto si = world();
-    const auto lowLong = test::polyline(si, {{1, 3}, {1.5, 0.5}, {6.5, 0.5}, {7, 3}});
-    const auto lowShort = test::polyline(si, {{1, 3}, {1.8, 2.2}, {6.2, 2.2}, {7, 3}});
-    const auto high = test::polyline(si, {{1, 3}, {1.8, 4.5}, {6.2, 4.5}, {7, 3}});
+    const auto lowLong = lowLongPath(si);
+    const auto lowShort = lowShortPath(si);
+    const auto high = highPath(si);
     PlannerStatistics statistics;
     std::vector<double> reported;
     const auto merged = mergeClasses({lowLong}, {high, lowShort}, filter(2.0, 0.05), never, statistics,
@@ -195,7 +207,7 @@ TEST(PathFiltering, MergeClassesAddsNewClassesAndKeepsTheShorterPathOfAKnownOne)
 TEST(PathFiltering, MergeClassesPrunesToKappaSOfTheNewShortest)
 {
     const auto si = world();
-    const auto lowShort = test::polyline(si, {{1, 3}, {1.8, 2.2}, {6.2, 2.2}, {7, 3}});
+    const auto lowShort = lowShortPath(si);
     const auto highDetour = test::polyline(si, {{1, 3}, {1, 5.8}, {7, 5.8}, {7, 3}});
     PlannerStatistics statistics;
     // The detour (11.6) is within 1.5 x itself but not of the low path (about 6.3) found later.
