@@ -19,6 +19,7 @@ namespace ctopprm
     ompl::geometric::PathGeometric ConnectionPaths::pathThrough(const std::vector<Vertex> &vertices) const
     {
         ompl::geometric::PathGeometric path(roadmap_.spaceInformation());
+        path.getStates().reserve(vertices.size());
         for (Vertex v : vertices)
             path.append(roadmap_.state(v));
         return path;

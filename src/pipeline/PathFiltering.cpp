@@ -121,6 +121,7 @@ namespace ctopprm
             if (path.getStateCount() == 0)
                 return profile;
             const ArcLengthSamples samples(path, profileSamples);
+            profile.getStates().reserve(samples.size());
             ompl::base::State *state = si->allocState();
             for (std::size_t k = 0; k < samples.size(); ++k)
             {

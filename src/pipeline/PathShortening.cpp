@@ -84,6 +84,8 @@ namespace ctopprm
             ompl::geometric::PathGeometric result(si);
             if (m == 0)
                 return result;
+            // A pull seldom keeps more states than it was given.
+            result.getStates().reserve(path.getStateCount());
             ompl::base::State *anchorState = si->allocState();
             ompl::base::State *next = si->allocState();
             // The motions from the anchor to the points of one segment of the
@@ -281,6 +283,8 @@ namespace ctopprm
                 return result;
             }
             const auto &space = si->getStateSpace();
+            // Each corner becomes at most two states.
+            result.getStates().reserve(2 * n);
             // Corners 1..first-1 are the earlier path's.
             std::size_t first = 1;
             if (earlier && earlier->commonStates >= 3)

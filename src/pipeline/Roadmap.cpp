@@ -192,6 +192,7 @@ namespace ctopprm
     ompl::geometric::PathGeometric toPath(const Roadmap &roadmap, const RoadmapPath &path)
     {
         ompl::geometric::PathGeometric result(roadmap.spaceInformation());
+        result.getStates().reserve(path.vertices.size());
         for (Vertex v : path.vertices)
             result.append(roadmap.state(v));
         return result;
