@@ -165,9 +165,6 @@ namespace ctopprm::scene
 
     bool CollisionWorld::insideSolidMesh(const Eigen::Vector3d &point) const
     {
-        // Every check asks: a world of primitives pays nothing for the ray.
-        if (solids_.empty())
-            return false;
         // Parity of the crossings of a ray in a direction no axis-aligned face or edge shares.
         const Eigen::Vector3d direction = Eigen::Vector3d(1.0, 0.3713, 0.1234).normalized();
         for (const auto &solid : solids_)
@@ -190,8 +187,9 @@ namespace ctopprm::scene
 
     bool CollisionWorld::capsuleFree(const Eigen::Vector3d &a, const Eigen::Vector3d &b, double radius) const
     {
-        // A segment that touches no surface is inside a solid mesh all along or not at all.
-        if (insideSolidMesh(a) || (b != a && insideSolidMesh(b)))
+        // A segment that touches no surface is inside a solid mesh all along or
+        // not at all. Asked of every check: a world of primitives skips the call.
+        if (!solids_.empty() && (insideSolidMesh(a) || (b != a && insideSolidMesh(b))))
             return false;
         if (primitives_ && !primitives_->free(a, b, radius))
             return false;
