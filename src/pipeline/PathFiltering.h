@@ -59,7 +59,10 @@ namespace ctopprm
     /// UVD-deformable into one already kept. A path is tested in full
     /// (uvdDeformable()) against the \p walkNearest kept paths nearest it
     /// and by its chords of equal fractions (uvdEqualFractionsFree()) against
-    /// the others. When \p ptc fires, the paths kept so far.
+    /// the others. A path with the same states as an earlier one, no path
+    /// having been kept between them, joins what that one joined (or that
+    /// one) unasked: the answers are the same, and \p statistics counts the
+    /// UVD checks made. When \p ptc fires, the paths kept so far.
     std::vector<ompl::geometric::PathGeometric> keepDistinct(std::vector<ompl::geometric::PathGeometric> paths,
                                                              double uvdResolution,
                                                              const ompl::base::PlannerTerminationCondition &ptc,

@@ -207,7 +207,8 @@ namespace ctopprm
             return *g[boost::edge(graphPath.vertices[i], graphPath.vertices[i + 1], g).first].path;
         };
         // Room for every state at once: appended one by one, the state list
-        // reallocated about log2(states) times (3 % of a poles solve).
+        // reallocated about log2(states) times (docs/benchmarks.md,
+        // "Room for a path's states").
         std::size_t states = 1;
         for (std::size_t i = 0; i + 1 < graphPath.vertices.size(); ++i)
             states += pieceOf(i).getStateCount() - 1;
