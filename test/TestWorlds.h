@@ -21,10 +21,14 @@ namespace ctopprm::test
         bool contains(double x, double y) const { return x >= x0 && x <= x1 && y >= y0 && y <= y1; }
     };
 
+    /// [0, width] x [0, height] with rectangular obstacles, in \p space (an
+    /// R^2 space of OMPL's when none is given).
     inline ompl::base::SpaceInformationPtr planarWorld(double width, double height, std::vector<Rect> obstacles,
-                                                       double resolution = 0.01)
+                                                       double resolution = 0.01,
+                                                       std::shared_ptr<ompl::base::RealVectorStateSpace> space = {})
     {
-        auto space = std::make_shared<ompl::base::RealVectorStateSpace>(2);
+        if (!space)
+            space = std::make_shared<ompl::base::RealVectorStateSpace>(2);
         ompl::base::RealVectorBounds bounds(2);
         bounds.setLow(0, 0.0);
         bounds.setHigh(0, width);

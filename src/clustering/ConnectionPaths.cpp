@@ -16,22 +16,13 @@ namespace ctopprm
         return shortened(bridgePath(clustering, bridge), ptc);
     }
 
-    ompl::geometric::PathGeometric ConnectionPaths::pathThrough(const std::vector<Vertex> &vertices) const
-    {
-        ompl::geometric::PathGeometric path(roadmap_.spaceInformation());
-        path.getStates().reserve(vertices.size());
-        for (Vertex v : vertices)
-            path.append(roadmap_.state(v));
-        return path;
-    }
-
     std::shared_ptr<const ompl::geometric::PathGeometric>
     ConnectionPaths::shortened(const std::vector<Vertex> &vertices, const ompl::base::PlannerTerminationCondition &ptc)
     {
         const auto found = paths_.find(vertices);
         if (found != paths_.end())
             return found->second;
-        return shortenAndKeep(vertices, pathThrough(vertices), ptc);
+        return shortenAndKeep(vertices, toPath(roadmap_, vertices), ptc);
     }
 
     std::shared_ptr<const ompl::geometric::PathGeometric>
@@ -81,8 +72,8 @@ namespace ctopprm
         // deformable as they are: no shortening needed (a third of the
         // clustering's motion checks on the windows maps; docs/benchmarks.md,
         // "Connections deformable before shortening").
-        const auto rawFirst = pathThrough(key.first);
-        const auto rawSecond = pathThrough(key.second);
+        const auto rawFirst = toPath(roadmap_, key.first);
+        const auto rawSecond = toPath(roadmap_, key.second);
         const auto freeAsTheyAre = uvdEqualFractionsFree(rawFirst, rawSecond, uvdResolution_, ptc);
         statistics_.add(Statistic::uvdChecks, 1);
         if (freeAsTheyAre == true && !ptc)

@@ -48,9 +48,6 @@ namespace ctopprm
         std::optional<bool> deformable(std::pair<std::vector<Vertex>, std::vector<Vertex>> key,
                                        const ompl::base::PlannerTerminationCondition &ptc);
 
-        /// The roadmap path through \p vertices.
-        ompl::geometric::PathGeometric pathThrough(const std::vector<Vertex> &vertices) const;
-
         /// The path through \p vertices, shortened, from the cache when it is there.
         std::shared_ptr<const ompl::geometric::PathGeometric>
         shortened(const std::vector<Vertex> &vertices, const ompl::base::PlannerTerminationCondition &ptc);

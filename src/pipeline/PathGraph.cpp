@@ -203,22 +203,24 @@ namespace ctopprm
     {
         ompl::geometric::PathGeometric result(si);
         const auto &g = graph.graph;
-        auto pieceOf = [&](std::size_t i) -> const ompl::geometric::PathGeometric & {
-            return *g[boost::edge(graphPath.vertices[i], graphPath.vertices[i + 1], g).first].path;
-        };
+        std::vector<const ompl::geometric::PathGeometric *> pieces;
+        pieces.reserve(graphPath.vertices.size());
         // Room for every state at once: appended one by one, the state list
         // reallocated about log2(states) times (docs/benchmarks.md,
         // "Room for a path's states").
         std::size_t states = 1;
         for (std::size_t i = 0; i + 1 < graphPath.vertices.size(); ++i)
-            states += pieceOf(i).getStateCount() - 1;
+        {
+            pieces.push_back(g[boost::edge(graphPath.vertices[i], graphPath.vertices[i + 1], g).first].path.get());
+            states += pieces.back()->getStateCount() - 1;
+        }
         result.getStates().reserve(states);
-        for (std::size_t i = 0; i + 1 < graphPath.vertices.size(); ++i)
+        for (std::size_t i = 0; i < pieces.size(); ++i)
         {
             const std::size_t a = graphPath.vertices[i];
             const std::size_t b = graphPath.vertices[i + 1];
             // An edge's path runs from its lower vertex; read backwards, not reversed in a copy.
-            const auto &piece = pieceOf(i);
+            const auto &piece = *pieces[i];
             const unsigned int count = piece.getStateCount();
             // The pieces meet at a vertex: keep one copy of it.
             for (unsigned int s = result.getStateCount() == 0 ? 0 : 1; s < count; ++s)

@@ -189,13 +189,18 @@ namespace ctopprm
         return static_cast<unsigned int>(roadmap_.vertexCount() - first);
     }
 
-    ompl::geometric::PathGeometric toPath(const Roadmap &roadmap, const RoadmapPath &path)
+    ompl::geometric::PathGeometric toPath(const Roadmap &roadmap, const std::vector<Vertex> &vertices)
     {
         ompl::geometric::PathGeometric result(roadmap.spaceInformation());
-        result.getStates().reserve(path.vertices.size());
-        for (Vertex v : path.vertices)
+        result.getStates().reserve(vertices.size());
+        for (Vertex v : vertices)
             result.append(roadmap.state(v));
         return result;
+    }
+
+    ompl::geometric::PathGeometric toPath(const Roadmap &roadmap, const RoadmapPath &path)
+    {
+        return toPath(roadmap, path.vertices);
     }
 
     std::optional<RoadmapPath> buildConnectedRoadmap(Roadmap &roadmap, SeededSampler &sampler,

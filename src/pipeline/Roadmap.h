@@ -84,6 +84,9 @@ namespace ctopprm
                                             const ompl::base::PlannerTerminationCondition &ptc,
                                             const std::vector<bool> *blocked = nullptr);
 
+    /// The states of roadmap vertices \p vertices, in order, as an OMPL path.
+    ompl::geometric::PathGeometric toPath(const Roadmap &roadmap, const std::vector<Vertex> &vertices);
+
     /// The states of \p path as an OMPL path.
     ompl::geometric::PathGeometric toPath(const Roadmap &roadmap, const RoadmapPath &path);
 

@@ -31,9 +31,9 @@ namespace
     //  2 |  '  low (two copies) ' |
     //  0 +------------------------+ x
     //    0    2        6    8
-    ompl::base::SpaceInformationPtr world()
+    ompl::base::SpaceInformationPtr world(std::shared_ptr<ompl::base::RealVectorStateSpace> space = {})
     {
-        return test::planarWorld(8, 6, {{2, 2.5, 6, 3.5}}, 0.0005);
+        return test::planarWorld(8, 6, {{2, 2.5, 6, 3.5}}, 0.0005, std::move(space));
     }
 
     /// Below X, close to it.
@@ -133,18 +133,7 @@ TEST(PathFiltering, InASpaceWithoutASerializationEveryCopyIsAsked)
         unsigned int getSerializationLength() const override { return 0; }
         void serialize(void *, const ompl::base::State *) const override {}
     };
-    auto space = std::make_shared<Unserialized>();
-    ompl::base::RealVectorBounds bounds(2);
-    bounds.setLow(0.0);
-    bounds.setHigh(0, 8.0);
-    bounds.setHigh(1, 6.0);
-    space->setBounds(bounds);
-    auto si = std::make_shared<ompl::base::SpaceInformation>(space);
-    si->setStateValidityChecker([](const ompl::base::State *s) {
-        const auto *v = s->as<ompl::base::RealVectorStateSpace::StateType>();
-        return !(v->values[0] > 2 && v->values[0] < 6 && v->values[1] > 2.5 && v->values[1] < 3.5);
-    });
-    si->setup();
+    const auto si = world(std::make_shared<Unserialized>());
     const auto low = lowShortPath(si);
     const auto high = highPath(si);
     EXPECT_EQ(checksKeeping({low, high, low, high}, {low, high}), 3.0);
