@@ -114,22 +114,22 @@ namespace ctopprm
         /// enough to tell which kept paths run beside a candidate.
         constexpr std::size_t profileSamples = 16;
 
-        ompl::geometric::PathGeometric profileOf(const ompl::geometric::PathGeometric &path)
+        /// Writes \p path's profile into \p profile, whose states are reused:
+        /// most candidates' profiles are needed only while they are asked.
+        void writeProfile(const ompl::geometric::PathGeometric &path, ompl::geometric::PathGeometric &profile)
         {
             const auto &si = path.getSpaceInformation();
-            ompl::geometric::PathGeometric profile(si);
-            if (path.getStateCount() == 0)
-                return profile;
+            auto &states = profile.getStates();
+            const std::size_t count = path.getStateCount() == 0 ? 0 : profileSamples;
+            for (; states.size() > count; states.pop_back())
+                si->freeState(states.back());
+            while (states.size() < count)
+                states.push_back(si->allocState());
+            if (count == 0)
+                return;
             const ArcLengthSamples samples(path, profileSamples);
-            profile.getStates().reserve(samples.size());
-            ompl::base::State *state = si->allocState();
-            for (std::size_t k = 0; k < samples.size(); ++k)
-            {
-                samples.state(k, state);
-                profile.append(state);
-            }
-            si->freeState(state);
-            return profile;
+            for (std::size_t k = 0; k < count; ++k)
+                samples.state(k, states[k]);
         }
 
         /// The sum of the distances between two profiles' states at equal fractions.
@@ -246,6 +246,10 @@ namespace ctopprm
             std::vector<std::size_t> kept;
             std::vector<ompl::geometric::PathGeometric> keptProfiles;
             keptProfiles.reserve(candidates.size());
+            // One profile's states for every candidate asked, copied when
+            // kept (on the poles a sixth of a solve's state copies were
+            // candidates' profiles).
+            std::optional<ompl::geometric::PathGeometric> profile;
             std::vector<std::pair<double, std::size_t>> nearest;
             for (const auto index : order)
             {
@@ -257,11 +261,13 @@ namespace ctopprm
                     same = first->joined ? *first->joined : kept.size() - 1;
                 else
                 {
-                    auto profile = profileOf(candidate.path);
+                    if (!profile)
+                        profile.emplace(candidate.path.getSpaceInformation());
+                    writeProfile(candidate.path, *profile);
                     nearest.clear();
                     for (std::size_t k = 0; k < kept.size(); ++k)
                         if (!(candidate.earlier && candidates[kept[k]].earlier))
-                            nearest.emplace_back(profileDistance(profile, keptProfiles[k]), k);
+                            nearest.emplace_back(profileDistance(*profile, keptProfiles[k]), k);
                     std::sort(nearest.begin(), nearest.end());
                     for (std::size_t tried = 0; tried < nearest.size(); ++tried)
                     {
@@ -284,7 +290,7 @@ namespace ctopprm
                     if (!same)
                     {
                         kept.push_back(index);
-                        appendMoved(keptProfiles, profile);
+                        keptProfiles.push_back(*profile);
                     }
                 }
                 if (same)
