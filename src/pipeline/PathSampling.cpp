@@ -62,6 +62,7 @@ namespace ctopprm
         const auto &si = path.getSpaceInformation();
         if (path.getStateCount() == 0)
             return;
+        first_.reserve(path.getStateCount());
         first_.push_back(0);
         for (unsigned int i = 0; i + 1 < path.getStateCount(); ++i)
         {

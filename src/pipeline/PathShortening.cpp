@@ -84,8 +84,9 @@ namespace ctopprm
             ompl::geometric::PathGeometric result(si);
             if (m == 0)
                 return result;
-            // A pull seldom keeps more states than it was given.
+            // A pull seldom keeps more states (or anchors) than it was given.
             result.getStates().reserve(path.getStateCount());
+            trace.anchors.reserve(path.getStateCount());
             ompl::base::State *anchorState = si->allocState();
             ompl::base::State *next = si->allocState();
             // The motions from the anchor to the points of one segment of the
