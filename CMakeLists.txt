@@ -62,6 +62,7 @@ add_library(ctopprm
   src/pipeline/Roadmap.cpp
   src/pipeline/PathGraph.cpp
   src/pipeline/PathSampling.cpp
+  src/pipeline/StatePool.cpp
   src/pipeline/PrefixTree.cpp
   src/pipeline/PathShortening.cpp
   src/pipeline/Deformation.cpp

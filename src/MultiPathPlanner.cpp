@@ -4,6 +4,7 @@
 #include "pipeline/PathShortening.h"
 #include "pipeline/SeededSampler.h"
 #include "pipeline/StageTimer.h"
+#include "pipeline/StatePool.h"
 
 #include <ompl/base/GenericParam.h>
 #include <ompl/base/goals/GoalSampleableRegion.h>
@@ -274,7 +275,8 @@ namespace ctopprm
         if (paths.empty() && fallback)
         {
             OMPL_INFORM("%s: no distinct path finished; returning a roadmap path", getName().c_str());
-            paths.push_back(ptc ? *fallback : shortenPath(*fallback, uvdResolution, ptc));
+            StatePool pool(si_);
+            paths.push_back(ptc ? *fallback : shortenPath(*fallback, uvdResolution, ptc, pool));
         }
         return paths;
     }

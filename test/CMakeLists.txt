@@ -7,6 +7,7 @@ add_executable(ctopprm_tests
   CTopPRMTest.cpp
   MultiPathPlannerTest.cpp
   pipeline/PeriodicCheckTest.cpp
+  pipeline/StatePoolTest.cpp
   pipeline/RandomSourceTest.cpp
   pipeline/SeededSamplerTest.cpp
   pipeline/NeighbourIndexTest.cpp

@@ -6,7 +6,7 @@
 namespace ctopprm
 {
     ConnectionPaths::ConnectionPaths(const Roadmap &roadmap, double uvdResolution, PlannerStatistics &statistics)
-        : roadmap_(roadmap), uvdResolution_(uvdResolution), statistics_(statistics)
+        : roadmap_(roadmap), uvdResolution_(uvdResolution), statistics_(statistics), pool_(roadmap.spaceInformation())
     {}
 
     std::shared_ptr<const ompl::geometric::PathGeometric>
@@ -39,7 +39,8 @@ namespace ctopprm
     ConnectionPaths::shortenAndKeep(const std::vector<Vertex> &vertices, const ompl::geometric::PathGeometric &raw,
                                     const ompl::base::PlannerTerminationCondition &ptc)
     {
-        auto result = std::make_shared<const ompl::geometric::PathGeometric>(shortenPath(raw, uvdResolution_, ptc));
+        auto result =
+            std::make_shared<const ompl::geometric::PathGeometric>(shortenPath(raw, uvdResolution_, ptc, pool_));
         // An interrupted shortening is valid but unfinished: do not remember it.
         if (!ptc)
             paths_.emplace(vertices, result);

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "clustering/Clustering.h"
+#include "pipeline/StatePool.h"
 
 #include <ctopprm/PlannerStatistics.h>
 
@@ -63,6 +64,7 @@ namespace ctopprm
         const Roadmap &roadmap_;
         double uvdResolution_;
         PlannerStatistics &statistics_;
+        StatePool pool_; ///< the shortenings' scratch states
         std::map<std::vector<Vertex>, std::shared_ptr<const ompl::geometric::PathGeometric>> paths_;
         std::map<std::pair<std::vector<Vertex>, std::vector<Vertex>>, bool> deformable_;
     };

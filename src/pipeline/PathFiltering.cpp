@@ -4,6 +4,7 @@
 #include "pipeline/PathMoves.h"
 #include "pipeline/PathSampling.h"
 #include "pipeline/PathShortening.h"
+#include "pipeline/StatePool.h"
 
 #include <algorithm>
 #include <limits>
@@ -23,19 +24,19 @@ namespace ctopprm
         }
 
         /// A shortening of every path of a list, in its order; fewer paths when ptc fired.
-        using Shortening =
-            std::vector<ompl::geometric::PathGeometric> (*)(const std::vector<ompl::geometric::PathGeometric> &, double,
-                                                            const ompl::base::PlannerTerminationCondition &);
+        using Shortening = std::vector<ompl::geometric::PathGeometric> (*)(
+            const std::vector<ompl::geometric::PathGeometric> &, double,
+            const ompl::base::PlannerTerminationCondition &, StatePool &);
 
         std::vector<ompl::geometric::PathGeometric>
         tightenEach(const std::vector<ompl::geometric::PathGeometric> &paths, double uvdResolution,
-                    const ompl::base::PlannerTerminationCondition &ptc)
+                    const ompl::base::PlannerTerminationCondition &ptc, StatePool &pool)
         {
             std::vector<ompl::geometric::PathGeometric> result;
             result.reserve(paths.size());
             for (std::size_t i = 0; i < paths.size() && !ptc; ++i)
             {
-                auto tightened = tightenPath(paths[i], uvdResolution, ptc);
+                auto tightened = tightenPath(paths[i], uvdResolution, ptc, pool);
                 appendMoved(result, tightened);
             }
             return result;
@@ -60,7 +61,7 @@ namespace ctopprm
         /// the prune drops whether shortened again or not.
         void shortenTheLongAgain(std::vector<ompl::geometric::PathGeometric> &paths, double kappaS,
                                  const Reshortening &again, double uvdResolution,
-                                 const ompl::base::PlannerTerminationCondition &ptc)
+                                 const ompl::base::PlannerTerminationCondition &ptc, StatePool &pool)
         {
             if (paths.empty())
                 return;
@@ -75,10 +76,13 @@ namespace ctopprm
             beyondPaths.reserve(beyond.size());
             for (const auto i : beyond)
                 appendMoved(beyondPaths, paths[i]);
-            auto shortened = again.shorten(beyondPaths, uvdResolution, ptc);
+            auto shortened = again.shorten(beyondPaths, uvdResolution, ptc, pool);
             // An interrupted shortening leaves the rest as they were.
             for (std::size_t k = 0; k < beyond.size(); ++k)
+            {
                 swapStates(paths[beyond[k]], k < shortened.size() ? shortened[k] : beyondPaths[k]);
+                pool.give(beyondPaths[k]);
+            }
         }
 
         /// The first filtering round tests in full (with the walk) this many
@@ -380,6 +384,8 @@ namespace ctopprm
             return std::move(distinct);
         };
         const std::vector<ompl::geometric::PathGeometric> *input = &paths;
+        // The raw paths' states serve the later rounds' shortenings.
+        StatePool pool(paths.empty() ? nullptr : paths.front().getSpaceInformation());
         for (unsigned int round = 1; round <= 2; ++round)
         {
             // The first round pulls each raw path once: the classes it keeps
@@ -396,11 +402,14 @@ namespace ctopprm
             const Shortening shorten = round > 1 ? tightenEach : pullEach;
             const Reshortening again = round > 1 ? Reshortening{tightenEach, noLowerBound}
                                                  : Reshortening{cutCornersEach, cutCornersLowerBound};
-            auto shortened = shorten(*input, settings.uvdResolution, ptc);
+            auto shortened = shorten(*input, settings.uvdResolution, ptc, pool);
+            if (round == 1)
+                for (auto &raw : paths)
+                    pool.give(raw);
             if (ptc)
                 return stoppedEarly();
             const double bound = round > 1 ? settings.kappaS : firstPruneSlack * settings.kappaS;
-            shortenTheLongAgain(shortened, bound, again, settings.uvdResolution, ptc);
+            shortenTheLongAgain(shortened, bound, again, settings.uvdResolution, ptc, pool);
             observe(PathStage::shortened, round, shortened);
             pruneLong(shortened, bound);
             observe(PathStage::pruned, round, shortened);

@@ -4,6 +4,7 @@
 #include "pipeline/PassSharing.h"
 #include "pipeline/PathSampling.h"
 #include "pipeline/PeriodicCheck.h"
+#include "pipeline/StatePool.h"
 
 #include <algorithm>
 #include <array>
@@ -50,14 +51,14 @@ namespace ctopprm
         /// Appends to \p result and \p trace what the earlier pull did from
         /// its anchor \p from on, for this pull's anchor at dense point \p anchor.
         void continueAsEarlier(const EarlierAnchors &earlier, const TraceEntry &from, std::size_t anchor,
-                               ompl::geometric::PathGeometric &result, PullTrace &trace)
+                               ompl::geometric::PathGeometric &result, PullTrace &trace, StatePool &pool)
         {
             const auto &anchors = earlier.traces[from.path]->anchors;
             const auto &done = earlier.results[from.path];
             const std::size_t kept = from.entry == 0 ? 1 : anchors[from.entry - 1].resultStates;
             const std::size_t have = result.getStateCount();
             for (std::size_t k = kept; k < done.getStateCount(); ++k)
-                result.append(done.getState(static_cast<unsigned int>(k)));
+                pool.append(result, done.getState(static_cast<unsigned int>(k)));
             // Both paths end with the same dense points: indices shift by
             // where the anchor is on each.
             for (std::size_t e = from.entry; e < anchors.size(); ++e)
@@ -74,7 +75,7 @@ namespace ctopprm
         /// at the place of an earlier pull's goes on as that pull did; \p
         /// trace receives this pass's anchors.
         ompl::geometric::PathGeometric pull(const ompl::geometric::PathGeometric &path, double uvdResolution,
-                                            const ompl::base::PlannerTerminationCondition &ptc,
+                                            const ompl::base::PlannerTerminationCondition &ptc, StatePool &pool,
                                             const std::optional<EarlierPull> &earlier, PullTrace &trace,
                                             const EarlierAnchors *later = nullptr)
         {
@@ -87,18 +88,20 @@ namespace ctopprm
             // A pull seldom keeps more states (or anchors) than it was given.
             result.getStates().reserve(path.getStateCount());
             trace.anchors.reserve(path.getStateCount());
-            ompl::base::State *anchorState = si->allocState();
-            ompl::base::State *next = si->allocState();
+            const PooledState anchorHolder(pool);
+            const PooledState nextHolder(pool);
+            ompl::base::State *anchorState = anchorHolder.get();
+            ompl::base::State *next = nextHolder.get();
             // The motions from the anchor to the points of one segment of the
             // path sweep a triangle: a validator that certifies it answers for
             // all of them at once (the same reach as point by point).
             const HullValidator *hulls = hullValidatorOf(*si);
-            ompl::base::State *fanFirst = hulls != nullptr ? si->allocState() : nullptr;
-            ompl::base::State *fanLast = hulls != nullptr ? si->allocState() : nullptr;
+            const PooledState fanFirst(pool);
+            const PooledState fanLast(pool);
             auto fanFree = [&](std::size_t first, std::size_t last) {
-                dense.state(first, fanFirst);
-                dense.state(last, fanLast);
-                const std::array<const ompl::base::State *, 3> fan{anchorState, fanFirst, fanLast};
+                dense.state(first, fanFirst.get());
+                dense.state(last, fanLast.get());
+                const std::array<const ompl::base::State *, 3> fan{anchorState, fanFirst.get(), fanLast.get()};
                 return countedCheckHull(*hulls, fan.data(), fan.size());
             };
             std::size_t anchor = 0;
@@ -124,7 +127,8 @@ namespace ctopprm
                 }
             }
             for (std::size_t k = 0; k < replayedStates; ++k)
-                result.append(earlier ? earlier->result.getState(static_cast<unsigned int>(k)) : path.getState(0));
+                pool.append(result,
+                            earlier ? earlier->result.getState(static_cast<unsigned int>(k)) : path.getState(0));
             dense.state(anchor, anchorState);
             // A motion check can be as cheap as the question to ptc.
             PeriodicCheck stop(ptc, 16);
@@ -139,7 +143,7 @@ namespace ctopprm
                     const auto found = later->places.find({later->nodes[vertex], anchor - dense.vertexPoint(vertex)});
                     if (found != later->places.end())
                     {
-                        continueAsEarlier(*later, found->second, anchor, result, trace);
+                        continueAsEarlier(*later, found->second, anchor, result, trace, pool);
                         break;
                     }
                 }
@@ -194,31 +198,24 @@ namespace ctopprm
                     // anchor but adds no zero-length motion.
                     dense.state(reach, next);
                     if (si->distance(anchorState, next) > 0)
-                        result.append(next);
+                        pool.append(result, next);
                     trace.anchors.push_back({anchor, reach + 1, result.getStateCount()});
                     std::swap(anchorState, next);
                     anchor = reach;
                 }
             }
-            si->freeState(anchorState);
-            si->freeState(next);
-            if (hulls != nullptr)
-            {
-                si->freeState(fanFirst);
-                si->freeState(fanLast);
-            }
             trace.finished = complete;
             // One named result, so that it is not copied on return.
             if (!complete)
-                result = path;
+                pool.assign(result, path);
             return result;
         }
 
         ompl::geometric::PathGeometric pull(const ompl::geometric::PathGeometric &path, double uvdResolution,
-                                            const ompl::base::PlannerTerminationCondition &ptc)
+                                            const ompl::base::PlannerTerminationCondition &ptc, StatePool &pool)
         {
             PullTrace unused;
-            return pull(path, uvdResolution, ptc, std::nullopt, unused);
+            return pull(path, uvdResolution, ptc, pool, std::nullopt, unused);
         }
 
         /// The result's states after each corner: a path that begins with
@@ -256,20 +253,20 @@ namespace ctopprm
 
         /// Appends to \p result and \p trace what the earlier cut did from its corner \p from on.
         void cutAsEarlier(const EarlierCorners &earlier, const TraceEntry &from, ompl::geometric::PathGeometric &result,
-                          CutTrace &trace)
+                          CutTrace &trace, StatePool &pool)
         {
             const auto &states = earlier.traces[from.path]->resultStates;
             const auto &done = earlier.results[from.path];
             const std::size_t kept = states[from.entry - 1];
             const std::size_t have = result.getStateCount();
             for (std::size_t k = kept; k < done.getStateCount(); ++k)
-                result.append(done.getState(static_cast<unsigned int>(k)));
+                pool.append(result, done.getState(static_cast<unsigned int>(k)));
             for (std::size_t c = from.entry; c < states.size(); ++c)
                 trace.resultStates.push_back(states[c] - kept + have);
         }
 
         ompl::geometric::PathGeometric cut(const ompl::geometric::PathGeometric &path, double uvdResolution,
-                                           const ompl::base::PlannerTerminationCondition &ptc,
+                                           const ompl::base::PlannerTerminationCondition &ptc, StatePool &pool,
                                            const std::optional<EarlierCut> &earlier, CutTrace &trace,
                                            const EarlierCorners *later = nullptr)
         {
@@ -280,7 +277,7 @@ namespace ctopprm
             ompl::geometric::PathGeometric result(si);
             if (n < 3)
             {
-                result = path;
+                pool.assign(result, path);
                 return result;
             }
             const auto &space = si->getStateSpace();
@@ -295,16 +292,18 @@ namespace ctopprm
             {
                 const auto &copied = earlier->trace.resultStates;
                 for (std::size_t k = 0; k < copied[first - 1]; ++k)
-                    result.append(earlier->result.getState(static_cast<unsigned int>(k)));
+                    pool.append(result, earlier->result.getState(static_cast<unsigned int>(k)));
                 trace.resultStates.insert(trace.resultStates.end(), copied.begin() + 1,
                                           copied.begin() + static_cast<std::ptrdiff_t>(first));
             }
             else
-                result.append(path.getState(0));
-            ompl::base::State *a = si->allocState();
-            ompl::base::State *b = si->allocState();
-            ompl::base::State *freeA = si->allocState();
-            ompl::base::State *freeB = si->allocState();
+                pool.append(result, path.getState(0));
+            const std::array<PooledState, 4> chordEnds{PooledState(pool), PooledState(pool), PooledState(pool),
+                                                       PooledState(pool)};
+            ompl::base::State *a = chordEnds[0].get();
+            ompl::base::State *b = chordEnds[1].get();
+            ompl::base::State *freeA = chordEnds[2].get();
+            ompl::base::State *freeB = chordEnds[3].get();
             const HullValidator *hulls = hullValidatorOf(*si);
             PeriodicCheck stop(ptc, 16);
             bool continued = false;
@@ -317,7 +316,7 @@ namespace ctopprm
                 if (later)
                     if (const auto from = findCorner(*later, i, previous, *si))
                     {
-                        cutAsEarlier(*later, *from, result, trace);
+                        cutAsEarlier(*later, *from, result, trace, pool);
                         continued = true;
                         break;
                     }
@@ -372,42 +371,45 @@ namespace ctopprm
                 // validator checks other points of a piece of a checked motion.
                 if (cut > 0 && countedCheckMotion(*si, previous, freeA) && countedCheckMotion(*si, freeB, next))
                 {
-                    result.append(freeA);
-                    result.append(freeB);
+                    pool.append(result, freeA);
+                    pool.append(result, freeB);
                 }
                 else
-                    result.append(corner);
+                    pool.append(result, corner);
                 trace.resultStates.back() = result.getStateCount();
             }
             if (!continued)
-                result.append(path.getState(n - 1));
-            for (auto *state : {a, b, freeA, freeB})
-                si->freeState(state);
+                pool.append(result, path.getState(n - 1));
             trace.finished = !stop.fired();
             if (!trace.finished)
-                result = path;
+                pool.assign(result, path);
             return result;
         }
     } // namespace
 
     ompl::geometric::PathGeometric shortenPath(const ompl::geometric::PathGeometric &path, double uvdResolution,
-                                               const ompl::base::PlannerTerminationCondition &ptc)
+                                               const ompl::base::PlannerTerminationCondition &ptc, StatePool &pool)
     {
-        auto backward = path;
+        ompl::geometric::PathGeometric backward(path.getSpaceInformation());
+        pool.assign(backward, path);
         backward.reverse();
-        auto shortened = pull(backward, uvdResolution, ptc);
+        auto shortened = pull(backward, uvdResolution, ptc, pool);
+        pool.give(backward);
         shortened.reverse();
-        return pull(shortened, uvdResolution, ptc);
+        auto result = pull(shortened, uvdResolution, ptc, pool);
+        pool.give(shortened);
+        return result;
     }
 
     std::vector<ompl::geometric::PathGeometric> pullEach(const std::vector<ompl::geometric::PathGeometric> &paths,
                                                          double uvdResolution,
-                                                         const ompl::base::PlannerTerminationCondition &ptc)
+                                                         const ompl::base::PlannerTerminationCondition &ptc,
+                                                         StatePool &pool)
     {
         return eachSharingWork<PullTrace, AnchorPlaces>(
             paths, ptc,
             [&](const auto &path, const auto &earlier, PullTrace &trace, const EarlierAnchors &later) {
-                return pull(path, uvdResolution, ptc, earlier, trace, &later);
+                return pull(path, uvdResolution, ptc, pool, earlier, trace, &later);
             },
             [&](const auto &path, std::size_t id, const auto &nodes, const PullTrace &trace, AnchorPlaces &places) {
                 // The first pull to set an anchor at a place keeps it.
@@ -422,10 +424,10 @@ namespace ctopprm
     }
 
     ompl::geometric::PathGeometric cutCorners(const ompl::geometric::PathGeometric &path, double uvdResolution,
-                                              const ompl::base::PlannerTerminationCondition &ptc)
+                                              const ompl::base::PlannerTerminationCondition &ptc, StatePool &pool)
     {
         CutTrace unused;
-        return cut(path, uvdResolution, ptc, std::nullopt, unused);
+        return cut(path, uvdResolution, ptc, pool, std::nullopt, unused);
     }
 
     double cutCornersLowerBound(const ompl::geometric::PathGeometric &path, double uvdResolution)
@@ -465,12 +467,13 @@ namespace ctopprm
 
     std::vector<ompl::geometric::PathGeometric> cutCornersEach(const std::vector<ompl::geometric::PathGeometric> &paths,
                                                                double uvdResolution,
-                                                               const ompl::base::PlannerTerminationCondition &ptc)
+                                                               const ompl::base::PlannerTerminationCondition &ptc,
+                                                               StatePool &pool)
     {
         return eachSharingWork<CutTrace, CornerPlaces>(
             paths, ptc,
             [&](const auto &path, const auto &earlier, CutTrace &trace, const EarlierCorners &later) {
-                return cut(path, uvdResolution, ptc, earlier, trace, &later);
+                return cut(path, uvdResolution, ptc, pool, earlier, trace, &later);
             },
             [](const auto &path, std::size_t id, const auto &nodes, const CutTrace &, CornerPlaces &places) {
                 for (std::size_t corner = 1; corner + 1 < path.getStateCount(); ++corner)
@@ -479,10 +482,15 @@ namespace ctopprm
     }
 
     ompl::geometric::PathGeometric tightenPath(const ompl::geometric::PathGeometric &path, double uvdResolution,
-                                               const ompl::base::PlannerTerminationCondition &ptc)
+                                               const ompl::base::PlannerTerminationCondition &ptc, StatePool &pool)
     {
         // The pull's own vertices lie on the path it was given, in free
         // space where a tangent to an obstacle left it: cut them too.
-        return cutCorners(shortenPath(cutCorners(path, uvdResolution, ptc), uvdResolution, ptc), uvdResolution, ptc);
+        auto cut = cutCorners(path, uvdResolution, ptc, pool);
+        auto shortened = shortenPath(cut, uvdResolution, ptc, pool);
+        pool.give(cut);
+        auto result = cutCorners(shortened, uvdResolution, ptc, pool);
+        pool.give(shortened);
+        return result;
     }
 } // namespace ctopprm

@@ -7,6 +7,11 @@
 
 namespace ctopprm
 {
+    class StatePool;
+
+    /// Every function here takes the states of its results and scratch
+    /// states from \p pool (of the paths' space) and gives back the scratch.
+
     /// Shortens a path while keeping it in its class: a backward then a
     /// forward pass over the path densified at \p uvdResolution; each pass keeps
     /// an anchor and moves on while the straight motion from the anchor to the
@@ -23,7 +28,7 @@ namespace ctopprm
     /// point whose motions were not checked. When \p ptc fires it returns the
     /// result of the last finished pass (\p path itself if none finished).
     ompl::geometric::PathGeometric shortenPath(const ompl::geometric::PathGeometric &path, double uvdResolution,
-                                               const ompl::base::PlannerTerminationCondition &ptc);
+                                               const ompl::base::PlannerTerminationCondition &ptc, StatePool &pool);
 
     /// The forward pass of shortenPath() alone on each path (half the
     /// checks, for paths that are shortened again later), the results in the
@@ -36,7 +41,8 @@ namespace ctopprm
     /// results of the paths before.
     std::vector<ompl::geometric::PathGeometric> pullEach(const std::vector<ompl::geometric::PathGeometric> &paths,
                                                          double uvdResolution,
-                                                         const ompl::base::PlannerTerminationCondition &ptc);
+                                                         const ompl::base::PlannerTerminationCondition &ptc,
+                                                         StatePool &pool);
 
     /// Cuts each interior corner of \p path as deep as a free sweep allows:
     /// the chord joining the points at fraction s of the corner's two
@@ -58,7 +64,7 @@ namespace ctopprm
     /// came out 1.5 m longer in some runs than in others). When \p ptc fires
     /// it returns \p path.
     ompl::geometric::PathGeometric cutCorners(const ompl::geometric::PathGeometric &path, double uvdResolution,
-                                              const ompl::base::PlannerTerminationCondition &ptc);
+                                              const ompl::base::PlannerTerminationCondition &ptc, StatePool &pool);
 
     /// A length that no cutCorners(\p path, \p uvdResolution) is shorter
     /// than (where interpolate() follows a shortest path, as in real vector
@@ -79,11 +85,12 @@ namespace ctopprm
     /// as pullEach() shares anchors.
     std::vector<ompl::geometric::PathGeometric> cutCornersEach(const std::vector<ompl::geometric::PathGeometric> &paths,
                                                                double uvdResolution,
-                                                               const ompl::base::PlannerTerminationCondition &ptc);
+                                                               const ompl::base::PlannerTerminationCondition &ptc,
+                                                               StatePool &pool);
 
     /// cutCorners(), shortenPath(), cutCorners(): a path no longer than \p
     /// path, closer to the shortest of its class than shortenPath() alone
     /// gets.
     ompl::geometric::PathGeometric tightenPath(const ompl::geometric::PathGeometric &path, double uvdResolution,
-                                               const ompl::base::PlannerTerminationCondition &ptc);
+                                               const ompl::base::PlannerTerminationCondition &ptc, StatePool &pool);
 } // namespace ctopprm

@@ -3,6 +3,7 @@
 #include "TestWorlds.h"
 #include "pipeline/CheckCounts.h"
 #include "pipeline/Deformation.h"
+#include "pipeline/StatePool.h"
 
 #include <ompl/base/DiscreteMotionValidator.h>
 #include <ompl/util/RandomNumbers.h>
@@ -36,9 +37,10 @@ TEST(PathShortening, PullsADetourTautAndKeepsItsClass)
     // A fine motion resolution: a coarse discrete validator lets a taut
     // motion cut the corners, and the second pass then keeps the first's path.
     const auto si = test::planarWorld(5, 4, {{1.5, 1.0, 3.5, 2.5}}, 0.0005);
+    StatePool pool(si);
     const auto detour = test::polyline(si, {{0.2, 2}, {0.5, 3.8}, {2.5, 3.8}, {4.5, 3.8}, {4.8, 2}});
     ASSERT_TRUE(detour.check());
-    const auto shortened = shortenPath(detour, 0.05, never);
+    const auto shortened = shortenPath(detour, 0.05, never, pool);
     EXPECT_TRUE(shortened.check());
     EXPECT_LT(shortened.length(), detour.length() - 1.0);
     // Taut over the corners (1.5, 2.5) and (3.5, 2.5): at least the length
@@ -56,8 +58,9 @@ TEST(PathShortening, PullsADetourTautAndKeepsItsClass)
 TEST(PathShortening, StraightensAFreeZigzagToASegment)
 {
     const auto si = test::planarWorld(5, 4, {});
+    StatePool pool(si);
     const auto zigzag = test::polyline(si, {{0, 0}, {1, 3}, {2, 0}, {3, 3}, {4, 0}});
-    const auto shortened = shortenPath(zigzag, 0.1, never);
+    const auto shortened = shortenPath(zigzag, 0.1, never, pool);
     EXPECT_NEAR(shortened.length(), 4.0, 1e-9);
     EXPECT_EQ(shortened.getStateCount(), 2u);
 }
@@ -65,8 +68,9 @@ TEST(PathShortening, StraightensAFreeZigzagToASegment)
 TEST(PathShortening, ReturnsAValidPathWhenInterrupted)
 {
     const auto si = test::planarWorld(5, 4, {{1.5, 1.0, 3.5, 2.5}});
+    StatePool pool(si);
     const auto detour = test::polyline(si, {{0.2, 2}, {0.5, 3.8}, {4.5, 3.8}, {4.8, 2}});
-    const auto stopped = shortenPath(detour, 0.05, ompl::base::PlannerTerminationCondition([] { return true; }));
+    const auto stopped = shortenPath(detour, 0.05, ompl::base::PlannerTerminationCondition([] { return true; }), pool);
     EXPECT_TRUE(stopped.check());
     EXPECT_LE(stopped.length(), detour.length() + 1e-9);
 }
@@ -77,9 +81,10 @@ TEST(PathShortening, KeepsNoUncheckedPointWhereACoarseMotionCheckSteppedOverAnOb
     // motion (0, 0) -> (1, 0) over it; the path's points every 0.25 m put
     // one inside. No state of the result may be invalid.
     const auto si = test::planarWorld(5, 5, {{0.45, -1, 0.55, 1}}, 0.4);
+    StatePool pool(si);
     const auto path = test::polyline(si, {{0, 0}, {1, 0}, {1, 2}});
     ASSERT_TRUE(si->checkMotion(path.getState(0), path.getState(1)));
-    const auto shortened = shortenPath(path, 0.25, never);
+    const auto shortened = shortenPath(path, 0.25, never, pool);
     for (unsigned int i = 0; i < shortened.getStateCount(); ++i)
         EXPECT_TRUE(si->isValid(shortened.getState(i))) << "state " << i;
     EXPECT_LE(shortened.length(), path.length() + 1e-9);
@@ -91,15 +96,16 @@ TEST(PathShortening, TighteningCutsTheCornerThePullCannotSeePast)
     // tunnel and right to G: the pull stops at the free corner in the lower
     // tunnel, whose neighbours hug the tunnel's edges and see no further.
     const auto si = test::tunnelWalls(false);
+    StatePool pool(si);
     const auto raw = test::polyline(si, {{2, 1}, {16.8, 5}, {17.12, 7.42}, {2.33, 9.34}, {1.11, 12.32}, {18, 15}});
     ASSERT_TRUE(raw.check());
     // Taut over the tunnels' inner edges: S, (15, 6), (15, 7.5), (3.4, 11), (3.4, 12.5), G.
     const double taut = std::hypot(13.0, 5.0) + 1.5 + std::hypot(11.6, 3.5) + 1.5 + std::hypot(14.6, 2.5);
     auto pulled = raw;
     for (int pass = 0; pass < 2; ++pass)
-        pulled = shortenPath(pulled, 0.05, never);
+        pulled = shortenPath(pulled, 0.05, never, pool);
     ASSERT_GT(pulled.length(), 1.05 * taut);
-    const auto tightened = tightenPath(pulled, 0.05, never);
+    const auto tightened = tightenPath(pulled, 0.05, never, pool);
     EXPECT_TRUE(tightened.check());
     EXPECT_GE(tightened.length(), taut - 1e-6);
     EXPECT_LT(tightened.length(), 1.01 * taut);
@@ -111,8 +117,9 @@ TEST(PathShortening, TighteningCutsTheCornerThePullCannotSeePast)
 TEST(PathShortening, CutsAFreeCornerUpToTheSegmentsMidpoints)
 {
     const auto si = test::planarWorld(5, 4, {});
+    StatePool pool(si);
     const auto corner = test::polyline(si, {{0, 0}, {2, 2}, {4, 0}});
-    const auto cut = cutCorners(corner, 0.1, never);
+    const auto cut = cutCorners(corner, 0.1, never, pool);
     // The chord's ends step 0.1 m along the 2.83 m segments and stop at
     // their midpoints: 14 steps, 0.49 of the way.
     ASSERT_EQ(cut.getStateCount(), 4u);
@@ -126,8 +133,9 @@ TEST(PathShortening, DropsAVertexNextToTheLastOneKept)
 {
     // (2, 2.05) is 0.05 m past (2, 2): a corner split in two, dropped.
     const auto si = test::planarWorld(5, 4, {});
+    StatePool pool(si);
     const auto split = test::polyline(si, {{0, 0}, {2, 2}, {2, 2.05}, {4, 0}});
-    const auto cut = cutCorners(split, 0.1, never);
+    const auto cut = cutCorners(split, 0.1, never, pool);
     ASSERT_EQ(cut.getStateCount(), 4u);
     for (unsigned int i = 0; i < cut.getStateCount(); ++i)
         EXPECT_NE(test::xy(cut.getState(i)), std::make_pair(2.0, 2.05)) << "state " << i;
@@ -138,9 +146,10 @@ TEST(PathShortening, LeavesACornerAgainstAnObstacleAsItIs)
 {
     // The corner wraps the box's corner (3, 1): the first chord cuts into it.
     const auto si = test::planarWorld(5, 5, {{1, 1, 3, 3}}, 0.001);
+    StatePool pool(si);
     const auto corner = test::polyline(si, {{0, 0.999}, {3.001, 0.999}, {3.001, 4}});
     ASSERT_TRUE(corner.check());
-    const auto cut = cutCorners(corner, 0.1, never);
+    const auto cut = cutCorners(corner, 0.1, never, pool);
     ASSERT_EQ(cut.getStateCount(), 3u);
     EXPECT_EQ(test::xy(cut.getState(1)), test::xy(corner.getState(1)));
 }
@@ -148,8 +157,9 @@ TEST(PathShortening, LeavesACornerAgainstAnObstacleAsItIs)
 TEST(PathShortening, CutsNothingWhenStopped)
 {
     const auto si = test::planarWorld(5, 4, {});
+    StatePool pool(si);
     const auto corner = test::polyline(si, {{0, 0}, {2, 2}, {4, 0}});
-    const auto cut = cutCorners(corner, 0.1, ompl::base::PlannerTerminationCondition([] { return true; }));
+    const auto cut = cutCorners(corner, 0.1, ompl::base::PlannerTerminationCondition([] { return true; }), pool);
     EXPECT_EQ(cut.getStateCount(), 3u);
     EXPECT_DOUBLE_EQ(cut.length(), corner.length());
 }
@@ -186,16 +196,17 @@ namespace
 TEST(PathShortening, PullsEachPathAsAloneWithFewerChecksOnCommonPrefixes)
 {
     const auto si = test::planarWorld(5, 4, {{1.5, 2.6, 3.5, 3.2}, {1.5, 0.8, 3.5, 1.4}}, 0.001);
+    StatePool pool(si);
     const auto paths = pathsWithCommonPrefixes(si);
     for (const auto &p : paths)
         ASSERT_TRUE(p.check());
     std::vector<ompl::geometric::PathGeometric> alone;
     const auto aloneChecks = motionsOf([&] {
         for (const auto &p : paths)
-            alone.push_back(pullEach({p}, 0.05, never).front());
+            alone.push_back(pullEach({p}, 0.05, never, pool).front());
     });
     std::vector<ompl::geometric::PathGeometric> together;
-    const auto togetherChecks = motionsOf([&] { together = pullEach(paths, 0.05, never); });
+    const auto togetherChecks = motionsOf([&] { together = pullEach(paths, 0.05, never, pool); });
     ASSERT_EQ(together.size(), paths.size());
     for (std::size_t i = 0; i < paths.size(); ++i)
     {
@@ -210,16 +221,17 @@ TEST(PathShortening, PullsEachPathAsAloneWithFewerChecksOnCommonPrefixes)
 TEST(PathShortening, CutsEachPathAsAloneWithFewerChecksOnCommonPrefixes)
 {
     const auto si = test::planarWorld(5, 4, {{1.5, 2.6, 3.5, 3.2}, {1.5, 0.8, 3.5, 1.4}}, 0.001);
+    StatePool pool(si);
     const auto paths = pathsWithCommonPrefixes(si);
     for (const auto &p : paths)
         ASSERT_TRUE(p.check());
     std::vector<ompl::geometric::PathGeometric> alone;
     const auto aloneChecks = motionsOf([&] {
         for (const auto &p : paths)
-            alone.push_back(cutCorners(p, 0.05, never));
+            alone.push_back(cutCorners(p, 0.05, never, pool));
     });
     std::vector<ompl::geometric::PathGeometric> together;
-    const auto togetherChecks = motionsOf([&] { together = cutCornersEach(paths, 0.05, never); });
+    const auto togetherChecks = motionsOf([&] { together = cutCornersEach(paths, 0.05, never, pool); });
     ASSERT_EQ(together.size(), paths.size());
     for (std::size_t i = 0; i < paths.size(); ++i)
     {
@@ -233,9 +245,10 @@ TEST(PathShortening, CutsEachPathAsAloneWithFewerChecksOnCommonPrefixes)
 TEST(PathShortening, PullsNoMorePathsOnceStopped)
 {
     const auto si = test::planarWorld(5, 4, {{1.5, 2.6, 3.5, 3.2}, {1.5, 0.8, 3.5, 1.4}});
+    StatePool pool(si);
     const auto stopped = ompl::base::PlannerTerminationCondition([] { return true; });
-    EXPECT_TRUE(pullEach(pathsWithCommonPrefixes(si), 0.05, stopped).empty());
-    EXPECT_TRUE(cutCornersEach(pathsWithCommonPrefixes(si), 0.05, stopped).empty());
+    EXPECT_TRUE(pullEach(pathsWithCommonPrefixes(si), 0.05, stopped, pool).empty());
+    EXPECT_TRUE(cutCornersEach(pathsWithCommonPrefixes(si), 0.05, stopped, pool).empty());
 }
 
 //  y
@@ -249,6 +262,7 @@ TEST(PathShortening, PullsNoMorePathsOnceStopped)
 TEST(PathShortening, PullGoesOnAsAnEarlierOneFromAnAnchorOnACommonSuffix)
 {
     const auto si = test::planarWorld(5, 4, {{1.0, 0.0, 1.4, 3.0}}, 0.001);
+    StatePool pool(si);
     const std::vector<ompl::geometric::PathGeometric> paths{
         test::polyline(si, {{0.2, 1}, {0.3, 2.0}, {0.5, 3.5}, {1.2, 3.5}, {2.0, 3.5}, {4.0, 2.0}, {4.8, 1}}),
         test::polyline(si, {{0.2, 1}, {0.1, 2.5}, {0.5, 3.5}, {1.2, 3.5}, {2.0, 3.5}, {4.0, 2.0}, {4.8, 1}})};
@@ -257,10 +271,10 @@ TEST(PathShortening, PullGoesOnAsAnEarlierOneFromAnAnchorOnACommonSuffix)
     std::vector<ompl::geometric::PathGeometric> alone;
     const auto aloneChecks = motionsOf([&] {
         for (const auto &p : paths)
-            alone.push_back(pullEach({p}, 0.05, never).front());
+            alone.push_back(pullEach({p}, 0.05, never, pool).front());
     });
     std::vector<ompl::geometric::PathGeometric> together;
-    const auto togetherChecks = motionsOf([&] { together = pullEach(paths, 0.05, never); });
+    const auto togetherChecks = motionsOf([&] { together = pullEach(paths, 0.05, never, pool); });
     ASSERT_EQ(together.size(), 2u);
     for (std::size_t i = 0; i < paths.size(); ++i)
     {
@@ -311,11 +325,13 @@ TEST(PathShortening, CertifiedHullsGiveThePathsOfPointByPointWithFewerMotionChec
     const auto plain = test::planarWorld(5, 4, boxes, 0.0005);
     const auto certified = test::planarWorld(5, 4, boxes, 0.0005);
     certified->setMotionValidator(std::make_shared<RectangleHullValidator>(certified, boxes));
+    StatePool plainPool(plain);
+    StatePool certifiedPool(certified);
     const std::vector<std::pair<double, double>> detour{{0.2, 2}, {0.5, 3.8}, {2.5, 3.8}, {4.5, 3.8}, {4.8, 2}};
     const auto before = threadCheckCounts();
-    const auto pointwise = shortenPath(test::polyline(plain, detour), 0.05, never);
+    const auto pointwise = shortenPath(test::polyline(plain, detour), 0.05, never, plainPool);
     const auto middle = threadCheckCounts();
-    const auto fans = shortenPath(test::polyline(certified, detour), 0.05, never);
+    const auto fans = shortenPath(test::polyline(certified, detour), 0.05, never, certifiedPool);
     const auto after = threadCheckCounts();
     expectSamePaths(fans, pointwise);
     EXPECT_EQ(middle.hulls, before.hulls);
@@ -323,9 +339,9 @@ TEST(PathShortening, CertifiedHullsGiveThePathsOfPointByPointWithFewerMotionChec
     EXPECT_LT(after.motions - middle.motions, middle.motions - before.motions);
     // A corner in free space above the box: its whole sweep is one certificate.
     const std::vector<std::pair<double, double>> corner{{0.2, 3.2}, {2.5, 3.9}, {4.8, 3.2}};
-    const auto cutPointwise = cutCorners(test::polyline(plain, corner), 0.05, never);
+    const auto cutPointwise = cutCorners(test::polyline(plain, corner), 0.05, never, plainPool);
     const auto hullsBefore = threadCheckCounts().hulls;
-    const auto cutWithHulls = cutCorners(test::polyline(certified, corner), 0.05, never);
+    const auto cutWithHulls = cutCorners(test::polyline(certified, corner), 0.05, never, certifiedPool);
     expectSamePaths(cutWithHulls, cutPointwise);
     EXPECT_EQ(cutWithHulls.getStateCount(), 4u);
     EXPECT_GT(threadCheckCounts().hulls, hullsBefore);
@@ -388,10 +404,14 @@ TEST(PathShortening, CertifiedHullsNeverChangeAPullOrACut)
     const auto plain = test::planarWorld(5, 4, threeRectangles, 0.005);
     const auto certified = test::planarWorld(5, 4, threeRectangles, 0.005);
     certified->setMotionValidator(std::make_shared<RectangleHullValidator>(certified, threeRectangles));
+    StatePool plainPool(plain);
+    StatePool certifiedPool(certified);
     const int compared = forEachRandomFreeZigzag(11, plain, 200, 0.2, 0.9, [&](const auto &zigzag) {
         const auto path = test::polyline(plain, zigzag);
-        expectSamePaths(shortenPath(test::polyline(certified, zigzag), 0.05, never), shortenPath(path, 0.05, never));
-        expectSamePaths(cutCorners(test::polyline(certified, zigzag), 0.05, never), cutCorners(path, 0.05, never));
+        expectSamePaths(shortenPath(test::polyline(certified, zigzag), 0.05, never, certifiedPool),
+                        shortenPath(path, 0.05, never, plainPool));
+        expectSamePaths(cutCorners(test::polyline(certified, zigzag), 0.05, never, certifiedPool),
+                        cutCorners(path, 0.05, never, plainPool));
     });
     EXPECT_GT(compared, 100);
 }
@@ -401,10 +421,11 @@ TEST(PathShortening, CutsAFreeCornerDownToItsLowerBound)
     // A free corner is cut to within a step (Delta d) of the segments'
     // midpoints: the bound is the polyline through them.
     const auto si = test::planarWorld(5, 4, {});
+    StatePool pool(si);
     const auto zigzag = test::polyline(si, {{0, 0}, {1, 3}, {2, 0}});
     const double throughMidpoints = 2 * std::hypot(0.5, 1.5) + 1.0;
     EXPECT_NEAR(cutCornersLowerBound(zigzag, 0.1), throughMidpoints, 1e-12);
-    const double cut = cutCorners(zigzag, 0.1, never).length();
+    const double cut = cutCorners(zigzag, 0.1, never, pool).length();
     EXPECT_GE(cut, throughMidpoints);
     EXPECT_LT(cut, throughMidpoints + 2 * 0.1);
 }
@@ -416,8 +437,9 @@ TEST(PathShortening, LowerBoundLeavesOutTheMidpointsBesideADroppedVertex)
     // the result misses the last leg's midpoint (1, 0.19) and is shorter
     // than the polyline through every midpoint.
     const auto si = test::planarWorld(5, 4, {});
+    StatePool pool(si);
     const auto uTurn = test::polyline(si, {{0, 0}, {2, 0}, {2, 0.19}, {0, 0.19}});
-    const auto cut = cutCorners(uTurn, 0.1, never);
+    const auto cut = cutCorners(uTurn, 0.1, never, pool);
     ASSERT_EQ(cut.getStateCount(), 4u);
     const double everyMidpoint = 1.0 + 2.0 * std::hypot(1.0, 0.095) + 1.0;
     EXPECT_LT(cut.length(), everyMidpoint - 1e-3);
@@ -430,11 +452,12 @@ TEST(PathShortening, NoCutIsShorterThanItsLowerBound)
     // Random zigzags among rectangles with steps from a fifth of Delta d
     // to ten times it: corners cut part way, cut to the midpoints, dropped.
     const auto si = test::planarWorld(5, 4, threeRectangles, 0.005);
+    StatePool pool(si);
     int tight = 0;
     const int compared = forEachRandomFreeZigzag(5, si, 400, 0.02, 1.0, [&](const auto &zigzag) {
         const auto path = test::polyline(si, zigzag);
         const double bound = cutCornersLowerBound(path, 0.1);
-        const double cut = cutCorners(path, 0.1, never).length();
+        const double cut = cutCorners(path, 0.1, never, pool).length();
         EXPECT_GE(cut, bound - 1e-9);
         EXPECT_LE(bound, path.length() + 1e-9);
         if (bound > 0.8 * cut)
