@@ -5,11 +5,15 @@
 // discrete motion validator (so the stages are tested on OMPL's interfaces,
 // not on ctopprm's FCL model).
 
+#include <ctopprm/HullValidator.h>
+
+#include <ompl/base/DiscreteMotionValidator.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/SimpleSetup.h>
 
+#include <algorithm>
 #include <utility>
 #include <vector>
 
@@ -126,4 +130,34 @@ namespace ctopprm::test
         const auto *v = s->as<ompl::base::RealVectorStateSpace::StateType>();
         return {v->values[0], v->values[1]};
     }
+
+    /// OMPL's discrete motion check among rectangles, and hulls certified
+    /// when their bounding box is within the bounds and meets no rectangle:
+    /// every state of such a hull is valid, so every motion in it passes.
+    class RectangleHullValidator : public ompl::base::DiscreteMotionValidator, public HullValidator
+    {
+    public:
+        RectangleHullValidator(const ompl::base::SpaceInformationPtr &si, std::vector<Rect> rectangles)
+            : ompl::base::DiscreteMotionValidator(si), rectangles_(std::move(rectangles))
+        {}
+
+        bool checkHull(const ompl::base::State *const *states, std::size_t count) const override
+        {
+            Rect box{1e9, 1e9, -1e9, -1e9};
+            for (std::size_t i = 0; i < count; ++i)
+            {
+                if (!si_->satisfiesBounds(states[i]))
+                    return false;
+                const auto [x, y] = xy(states[i]);
+                box = {std::min(box.x0, x), std::min(box.y0, y), std::max(box.x1, x), std::max(box.y1, y)};
+            }
+            for (const auto &r : rectangles_)
+                if (box.x0 <= r.x1 && box.x1 >= r.x0 && box.y0 <= r.y1 && box.y1 >= r.y0)
+                    return false;
+            return true;
+        }
+
+    private:
+        std::vector<Rect> rectangles_;
+    };
 } // namespace ctopprm::test

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "clustering/Clustering.h"
+#include "pipeline/Deformation.h"
 #include "pipeline/StatePool.h"
 
 #include <ctopprm/PlannerStatistics.h>
@@ -64,7 +65,8 @@ namespace ctopprm
         const Roadmap &roadmap_;
         double uvdResolution_;
         PlannerStatistics &statistics_;
-        StatePool pool_; ///< the shortenings' scratch states
+        StatePool pool_;     ///< the shortenings' scratch states
+        UvdScratch scratch_; ///< the UVD checks' scratch states
         std::map<std::vector<Vertex>, std::shared_ptr<const ompl::geometric::PathGeometric>> paths_;
         std::map<std::pair<std::vector<Vertex>, std::vector<Vertex>>, bool> deformable_;
     };

@@ -25,20 +25,14 @@ namespace ctopprm
         {
         public:
             Chords(const ArcLengthSamples &a, const ArcLengthSamples &b, double uvdResolution,
-                   const ompl::base::PlannerTerminationCondition &ptc)
+                   const ompl::base::PlannerTerminationCondition &ptc, UvdScratch &scratch)
                 : a_(a)
                 , b_(b)
                 , uvdResolution_(uvdResolution)
                 , stop_(ptc, 32)
-                , p_(a.spaceInformation()->allocState())
-                , q_(a.spaceInformation()->allocState())
-                , between_(a.spaceInformation()->allocState())
+                , states_(scratch.states())
+                , hulls_(hullValidatorOf(*a.spaceInformation()))
             {}
-            ~Chords()
-            {
-                for (auto *state : {p_, q_, between_})
-                    a_.spaceInformation()->freeState(state);
-            }
             Chords(const Chords &) = delete;
             Chords &operator=(const Chords &) = delete;
 
@@ -50,15 +44,32 @@ namespace ctopprm
                         return r.free;
                 if (stop_.fired())
                     return std::nullopt;
-                a_.state(i, p_);
-                b_.state(j, q_);
-                const auto answer = visible(p_, q_);
+                a_.state(i, states_[0]);
+                b_.state(j, states_[1]);
+                const auto answer = visible(states_[0], states_[1]);
                 if (answer)
                 {
                     recent_[next_] = {i, j, *answer};
                     next_ = (next_ + 1) % recent_.size();
                 }
                 return answer;
+            }
+
+            bool hasHulls() const { return hulls_ != nullptr; }
+
+            /// Whether the hull of a[i], a[i + s], b[j], b[j + s] is shown
+            /// free, so every chord a[i + t]-b[j + t] (0 <= t <= s) is a free
+            /// motion: their ends lie on the two segments between those
+            /// corners. Nothing once ptc has fired.
+            std::optional<bool> diagonalFree(std::size_t i, std::size_t j, std::size_t s)
+            {
+                if (stop_.fired())
+                    return std::nullopt;
+                a_.state(i, states_[0]);
+                a_.state(i + s, states_[1]);
+                b_.state(j + s, states_[2]);
+                b_.state(j, states_[3]);
+                return countedCheckHull(*hulls_, states_.data(), states_.size());
             }
 
         private:
@@ -83,8 +94,8 @@ namespace ctopprm
                     if (interrupted)
                         return false;
                     si.getStateSpace()->interpolate(p, q, static_cast<double>(at) / static_cast<double>(pieces),
-                                                    between_);
-                    blocked = !countedIsValid(si, between_);
+                                                    states_[2]);
+                    blocked = !countedIsValid(si, states_[2]);
                     if (blocked)
                         lastBlocked_ = static_cast<double>(at) / static_cast<double>(pieces);
                     return !blocked;
@@ -115,9 +126,9 @@ namespace ctopprm
             const ArcLengthSamples &b_;
             double uvdResolution_;
             PeriodicCheck stop_;
-            ompl::base::State *p_; ///< the chord's ends, written for each test
-            ompl::base::State *q_;
-            ompl::base::State *between_; ///< a point of a chord that is not a free motion
+            /// A chord's ends and a point of it that is not a free motion, or a hull's corners.
+            const std::array<ompl::base::State *, 4> &states_;
+            const HullValidator *hulls_; ///< the motion validator's hulls; null when it has none
             struct Tested
             {
                 std::size_t i{std::numeric_limits<std::size_t>::max()};
@@ -129,9 +140,12 @@ namespace ctopprm
             double lastBlocked_{-1.0}; ///< the fraction of the last blocked chord's invalid point; -1 before any
         };
 
+        /// The fewest chords of equal steps the walk puts to one hull.
+        constexpr std::size_t minHullRun = 4;
+
         std::optional<bool> deformable(const ompl::geometric::PathGeometric &pathA,
                                        const ompl::geometric::PathGeometric &pathB, double uvdResolution, bool walk,
-                                       const ompl::base::PlannerTerminationCondition &ptc)
+                                       const ompl::base::PlannerTerminationCondition &ptc, UvdScratch &scratch)
         {
             // Each path's arc lengths once: its length, the sample count and
             // the band read them (a path's length is a pass over its states).
@@ -146,7 +160,7 @@ namespace ctopprm
             const auto n = std::max<std::size_t>(static_cast<std::size_t>(std::ceil(longest / uvdResolution)) + 1, 2);
             pa.resize(n);
             pb.resize(n);
-            Chords chords(pa, pb, uvdResolution, ptc);
+            Chords chords(pa, pb, uvdResolution, ptc, scratch);
 
             std::optional<bool> allFree = true;
             forEachCoarseToFine(n, [&](std::size_t k) {
@@ -162,8 +176,40 @@ namespace ctopprm
                 static_cast<std::size_t>(std::ceil(std::abs(pa.length() - pb.length()) / uvdResolution)) + 1;
             std::size_t i = 0;
             std::size_t j = 0;
+            // Where the walk would step along the diagonal chord by chord,
+            // one hull may show every chord of the run free, and the walk
+            // takes the diagonal whenever its chord is free, so it moves as
+            // it would have. A hull costs a few motion checks, so only runs
+            // of minHullRun chords or more are tried, and none again inside
+            // a run whose hull was not shown free.
+            std::size_t hullsFrom = chords.hasHulls() ? 0 : n;
+            // The last samples of the segments that hold a[i] and b[j]: a
+            // hull's chords have their ends on one segment of each path.
+            std::size_t segmentEndA = chords.hasHulls() ? pa.lastOnSegment(0) : 0;
+            std::size_t segmentEndB = chords.hasHulls() ? pb.lastOnSegment(0) : 0;
             while (i + 1 < n || j + 1 < n)
             {
+                if (i >= hullsFrom)
+                {
+                    if (i > segmentEndA)
+                        segmentEndA = pa.lastOnSegment(i);
+                    if (j > segmentEndB)
+                        segmentEndB = pb.lastOnSegment(j);
+                    const std::size_t run = std::min(segmentEndA - i, segmentEndB - j);
+                    if (run >= minHullRun)
+                    {
+                        const auto free = chords.diagonalFree(i, j, run);
+                        if (!free)
+                            return std::nullopt;
+                        if (*free)
+                        {
+                            i += run;
+                            j += run;
+                            continue;
+                        }
+                        hullsFrom = i + run;
+                    }
+                }
                 const std::pair<std::size_t, std::size_t> advanceA{i + 1, j};
                 const std::pair<std::size_t, std::size_t> advanceB{i, j + 1};
                 // Past the last sample of either, the diagonal step is skipped as out of range.
@@ -192,16 +238,44 @@ namespace ctopprm
         }
     } // namespace
 
+    UvdScratch::UvdScratch(ompl::base::SpaceInformationPtr si) : si_(std::move(si))
+    {
+        for (auto *&state : states_)
+            state = si_->allocState();
+    }
+
+    UvdScratch::~UvdScratch()
+    {
+        for (auto *state : states_)
+            si_->freeState(state);
+    }
+
+    std::optional<bool> uvdDeformable(const ompl::geometric::PathGeometric &a, const ompl::geometric::PathGeometric &b,
+                                      double uvdResolution, const ompl::base::PlannerTerminationCondition &ptc,
+                                      UvdScratch &scratch)
+    {
+        return deformable(a, b, uvdResolution, true, ptc, scratch);
+    }
+
     std::optional<bool> uvdDeformable(const ompl::geometric::PathGeometric &a, const ompl::geometric::PathGeometric &b,
                                       double uvdResolution, const ompl::base::PlannerTerminationCondition &ptc)
     {
-        return deformable(a, b, uvdResolution, true, ptc);
+        UvdScratch scratch(a.getSpaceInformation());
+        return uvdDeformable(a, b, uvdResolution, ptc, scratch);
+    }
+
+    std::optional<bool> uvdEqualFractionsFree(const ompl::geometric::PathGeometric &a,
+                                              const ompl::geometric::PathGeometric &b, double uvdResolution,
+                                              const ompl::base::PlannerTerminationCondition &ptc, UvdScratch &scratch)
+    {
+        return deformable(a, b, uvdResolution, false, ptc, scratch);
     }
 
     std::optional<bool> uvdEqualFractionsFree(const ompl::geometric::PathGeometric &a,
                                               const ompl::geometric::PathGeometric &b, double uvdResolution,
                                               const ompl::base::PlannerTerminationCondition &ptc)
     {
-        return deformable(a, b, uvdResolution, false, ptc);
+        UvdScratch scratch(a.getSpaceInformation());
+        return uvdEqualFractionsFree(a, b, uvdResolution, ptc, scratch);
     }
 } // namespace ctopprm

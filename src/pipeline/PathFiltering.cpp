@@ -254,6 +254,7 @@ namespace ctopprm
             // kept (on the poles a sixth of a solve's state copies were
             // candidates' profiles).
             std::optional<ompl::geometric::PathGeometric> profile;
+            std::optional<UvdScratch> scratch;
             std::vector<std::pair<double, std::size_t>> nearest;
             for (const auto index : order)
             {
@@ -266,7 +267,10 @@ namespace ctopprm
                 else
                 {
                     if (!profile)
+                    {
                         profile.emplace(candidate.path.getSpaceInformation());
+                        scratch.emplace(candidate.path.getSpaceInformation());
+                    }
                     writeProfile(candidate.path, *profile);
                     nearest.clear();
                     for (std::size_t k = 0; k < kept.size(); ++k)
@@ -277,9 +281,10 @@ namespace ctopprm
                     {
                         const std::size_t k = nearest[tried].second;
                         const auto &other = candidates[kept[k]].path;
-                        const auto deformable = tried < walkNearest
-                                                    ? uvdDeformable(candidate.path, other, uvdResolution, ptc)
-                                                    : uvdEqualFractionsFree(candidate.path, other, uvdResolution, ptc);
+                        const auto deformable =
+                            tried < walkNearest
+                                ? uvdDeformable(candidate.path, other, uvdResolution, ptc, *scratch)
+                                : uvdEqualFractionsFree(candidate.path, other, uvdResolution, ptc, *scratch);
                         statistics.add(Statistic::uvdChecks, 1);
                         if (!deformable)
                             break;

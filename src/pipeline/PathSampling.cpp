@@ -44,17 +44,45 @@ namespace ctopprm
             si->copyState(out, path_.getState(0));
             return;
         }
-        const double at = cumulative_.back() * static_cast<double>(k) / static_cast<double>(count_ - 1);
-        // The segment [cumulative_[s], cumulative_[s + 1]] that holds it: the
-        // last s with cumulative_[s] <= at.
-        const std::size_t after = upperBoundFrom(cumulative_, at, segmentHint_);
-        const auto segment = static_cast<std::size_t>(
-            std::clamp<std::ptrdiff_t>(static_cast<std::ptrdiff_t>(after) - 1, 0, static_cast<std::ptrdiff_t>(m) - 2));
-        segmentHint_ = segment;
+        double at = 0.0;
+        const std::size_t segment = segmentOf(k, at);
         const double length = cumulative_[segment + 1] - cumulative_[segment];
         const double t = length > 0.0 ? std::clamp((at - cumulative_[segment]) / length, 0.0, 1.0) : 0.0;
         si->getStateSpace()->interpolate(path_.getState(static_cast<unsigned int>(segment)),
                                          path_.getState(static_cast<unsigned int>(segment + 1)), t, out);
+    }
+
+    std::size_t ArcLengthSamples::segmentOf(std::size_t k, double &at) const
+    {
+        at = cumulative_.back() * static_cast<double>(k) / static_cast<double>(count_ - 1);
+        // The last s with cumulative_[s] <= at.
+        const std::size_t after = upperBoundFrom(cumulative_, at, segmentHint_);
+        segmentHint_ = static_cast<std::size_t>(std::clamp<std::ptrdiff_t>(
+            static_cast<std::ptrdiff_t>(after) - 1, 0, static_cast<std::ptrdiff_t>(cumulative_.size()) - 2));
+        return segmentHint_;
+    }
+
+    std::size_t ArcLengthSamples::lastOnSegment(std::size_t k) const
+    {
+        if (cumulative_.size() < 2)
+            return count_ - 1;
+        double at = 0.0;
+        const std::size_t segment = segmentOf(k, at);
+        const double total = cumulative_.back();
+        // A guess from the segment's end, then corrected to what segmentOf() says.
+        std::size_t last = k;
+        if (total > 0.0)
+        {
+            const double end = cumulative_[segment + 1] / total * static_cast<double>(count_ - 1);
+            last = std::clamp(static_cast<std::size_t>(std::max(0.0, std::floor(end))), k, count_ - 1);
+        }
+        else
+            last = count_ - 1;
+        while (last > k && segmentOf(last, at) != segment)
+            --last;
+        while (last + 1 < count_ && segmentOf(last + 1, at) == segment)
+            ++last;
+        return last;
     }
 
     DensePoints::DensePoints(const ompl::geometric::PathGeometric &path, double spacing) : path_(path)

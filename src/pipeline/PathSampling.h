@@ -24,11 +24,19 @@ namespace ctopprm
         /// Writes sample \p k (< size()) into \p out. Not for concurrent
         /// calls: each remembers where its search ended.
         void state(std::size_t k, ompl::base::State *out) const;
+        /// The last sample (>= \p k) on the path segment that holds sample
+        /// \p k (< size()): the samples k .. lastOnSegment(k) lie on one
+        /// straight piece, the one state() interpolates them on.
+        std::size_t lastOnSegment(std::size_t k) const;
         const ompl::base::SpaceInformationPtr &spaceInformation() const { return path_.getSpaceInformation(); }
 
     private:
         const ompl::geometric::PathGeometric &path_;
         std::vector<double> cumulative_; ///< arc length at each vertex
+        /// The segment [cumulative_[s], cumulative_[s + 1]] that holds sample
+        /// \p k, and its arc length.
+        std::size_t segmentOf(std::size_t k, double &at) const;
+
         std::size_t count_;
         mutable std::size_t segmentHint_{0}; ///< the last sample's segment, where the next one's search starts
     };

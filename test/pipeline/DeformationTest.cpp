@@ -194,3 +194,49 @@ TEST(Deformation, ChordsBesideABlockedOneAreTestedFirstWhereItWasBlocked)
     EXPECT_LE(after.states - first.states, firstChordPoints + (after.motions - first.motions));
     EXPECT_LT(after.states - first.states, 2 * firstChordPoints);
 }
+
+TEST(Deformation, CertifiedHullsGiveTheAnswersOfChordByChordWithFewerMotionChecks)
+{
+    // The pairs above: on either side of a box, on one side, blocked at
+    // equal fractions yet deformable, through different windows.
+    struct Pair
+    {
+        std::vector<test::Rect> obstacles;
+        std::vector<std::pair<double, double>> a, b;
+    };
+    const std::vector<Pair> pairs{
+        {{box}, {{0.5, 2}, {1, 1}, {4, 1}, {4.5, 2}}, {{0.5, 2}, {1, 3}, {4, 3}, {4.5, 2}}},
+        {{box}, {{0.5, 2}, {1, 0.5}, {4, 0.5}, {4.5, 2}}, {{0.5, 2}, {1.2, 1.2}, {3.8, 1.2}, {4.5, 2}}},
+        {{{4, 0, 5, 2}},
+         {{1, 1}, {4, 2.1}, {5, 2.1}, {5.5, 0.5}, {9, 0.5}},
+         {{1, 1}, {2, 2.8}, {3, 1.2}, {4, 2.1}, {5, 2.1}, {5.5, 0.5}, {9, 0.5}}},
+        {{{0, 4.8, 2, 5.2}, {3, 4.8, 8, 5.2}, {9, 4.8, 10, 5.2}},
+         {{2.5, 1}, {2.5, 9}},
+         {{2.5, 1}, {8.5, 4}, {8.5, 6}, {2.5, 9}}},
+    };
+    std::size_t plainMotions = 0;
+    std::size_t certifiedMotions = 0;
+    std::size_t hulls = 0;
+    for (const auto &pair : pairs)
+    {
+        const auto plain = planarWorld(10, 10, pair.obstacles, 0.001);
+        const auto certified = planarWorld(10, 10, pair.obstacles, 0.001);
+        certified->setMotionValidator(std::make_shared<test::RectangleHullValidator>(certified, pair.obstacles));
+        const auto before = threadCheckCounts();
+        const auto expected = uvdDeformable(polyline(plain, pair.a), polyline(plain, pair.b), 0.05, never);
+        const auto middle = threadCheckCounts();
+        UvdScratch scratch(certified);
+        const auto answer =
+            uvdDeformable(polyline(certified, pair.a), polyline(certified, pair.b), 0.05, never, scratch);
+        const auto after = threadCheckCounts();
+        ASSERT_TRUE(expected.has_value());
+        EXPECT_EQ(answer, expected);
+        EXPECT_EQ(uvdDeformable(polyline(certified, pair.b), polyline(certified, pair.a), 0.05, never, scratch),
+                  expected);
+        plainMotions += middle.motions - before.motions;
+        certifiedMotions += after.motions - middle.motions;
+        hulls += after.hulls - middle.hulls;
+    }
+    EXPECT_GT(hulls, 0u);
+    EXPECT_LT(certifiedMotions, plainMotions / 2);
+}

@@ -286,45 +286,12 @@ TEST(PathShortening, PullGoesOnAsAnEarlierOneFromAnAnchorOnACommonSuffix)
     EXPECT_LT(togetherChecks, aloneChecks * 3 / 4);
 }
 
-namespace
-{
-    /// OMPL's discrete motion check among rectangles, and hulls certified
-    /// when their bounding box is within the bounds and meets no rectangle:
-    /// every state of such a hull is valid, so every motion in it passes.
-    class RectangleHullValidator : public ompl::base::DiscreteMotionValidator, public HullValidator
-    {
-    public:
-        RectangleHullValidator(const ompl::base::SpaceInformationPtr &si, std::vector<test::Rect> rectangles)
-            : ompl::base::DiscreteMotionValidator(si), rectangles_(std::move(rectangles))
-        {}
-
-        bool checkHull(const ompl::base::State *const *states, std::size_t count) const override
-        {
-            test::Rect box{1e9, 1e9, -1e9, -1e9};
-            for (std::size_t i = 0; i < count; ++i)
-            {
-                if (!si_->satisfiesBounds(states[i]))
-                    return false;
-                const auto [x, y] = test::xy(states[i]);
-                box = {std::min(box.x0, x), std::min(box.y0, y), std::max(box.x1, x), std::max(box.y1, y)};
-            }
-            for (const auto &r : rectangles_)
-                if (box.x0 <= r.x1 && box.x1 >= r.x0 && box.y0 <= r.y1 && box.y1 >= r.y0)
-                    return false;
-            return true;
-        }
-
-    private:
-        std::vector<test::Rect> rectangles_;
-    };
-} // namespace
-
 TEST(PathShortening, CertifiedHullsGiveThePathsOfPointByPointWithFewerMotionChecks)
 {
     const std::vector<test::Rect> boxes{{1.5, 1.0, 3.5, 2.5}};
     const auto plain = test::planarWorld(5, 4, boxes, 0.0005);
     const auto certified = test::planarWorld(5, 4, boxes, 0.0005);
-    certified->setMotionValidator(std::make_shared<RectangleHullValidator>(certified, boxes));
+    certified->setMotionValidator(std::make_shared<test::RectangleHullValidator>(certified, boxes));
     StatePool plainPool(plain);
     StatePool certifiedPool(certified);
     const std::vector<std::pair<double, double>> detour{{0.2, 2}, {0.5, 3.8}, {2.5, 3.8}, {4.5, 3.8}, {4.8, 2}};
@@ -403,7 +370,7 @@ TEST(PathShortening, CertifiedHullsNeverChangeAPullOrACut)
     // rectangle validator gives, each pull and cut is the one point by point.
     const auto plain = test::planarWorld(5, 4, threeRectangles, 0.005);
     const auto certified = test::planarWorld(5, 4, threeRectangles, 0.005);
-    certified->setMotionValidator(std::make_shared<RectangleHullValidator>(certified, threeRectangles));
+    certified->setMotionValidator(std::make_shared<test::RectangleHullValidator>(certified, threeRectangles));
     StatePool plainPool(plain);
     StatePool certifiedPool(certified);
     const int compared = forEachRandomFreeZigzag(11, plain, 200, 0.2, 0.9, [&](const auto &zigzag) {
