@@ -140,8 +140,74 @@ namespace ctopprm
             double lastBlocked_{-1.0}; ///< the fraction of the last blocked chord's invalid point; -1 before any
         };
 
-        /// The fewest chords of equal steps the walk puts to one hull.
+        /// The fewest chords of equal steps put to one hull (besides the
+        /// first): a hull costs a few motion checks.
         constexpr std::size_t minHullRun = 4;
+
+        /// The chords of equal fractions tested one by one, coarse to fine,
+        /// before any hull: a pass that meets a blocked chord mostly meets it
+        /// among the first few (2.8 motion checks a blocked pass on the
+        /// building), where a hull would be spent.
+        constexpr std::size_t chordsBeforeHulls = 8;
+
+        /// Whether every chord a[k]-b[k] (k < n) is free; nothing once ptc has
+        /// fired. Past the first chordsBeforeHulls, a chord on a run whose
+        /// ends stay on one segment of each path is left to one hull of the
+        /// run, tried when the first of its chords is asked (on the building
+        /// a pass that finds every chord free made 72 motion checks).
+        std::optional<bool> equalFractionsFree(Chords &chords, const ArcLengthSamples &pa, const ArcLengthSamples &pb,
+                                               std::size_t n)
+        {
+            // The runs whose hulls were tried, and whether each was shown free;
+            // no more are tried once it is full.
+            struct TriedRun
+            {
+                std::size_t first;
+                std::size_t last;
+                bool free;
+            };
+            std::array<TriedRun, 32> tried{};
+            std::size_t triedCount = 0;
+            auto shownFree = [&](std::size_t k) -> std::optional<bool> {
+                for (std::size_t r = 0; r < triedCount; ++r)
+                    if (tried[r].first <= k && k <= tried[r].last)
+                        return tried[r].free;
+                if (triedCount == tried.size())
+                    return false;
+                const auto [firstA, lastA] = pa.onSegment(k);
+                const auto [firstB, lastB] = pb.onSegment(k);
+                const std::size_t first = std::max(firstA, firstB);
+                const std::size_t last = std::min(lastA, lastB);
+                bool free = false;
+                if (last - first >= minHullRun)
+                {
+                    const auto shown = chords.diagonalFree(first, first, last - first);
+                    if (!shown)
+                        return std::nullopt;
+                    free = *shown;
+                }
+                tried[triedCount++] = {first, last, free};
+                return free;
+            };
+            std::optional<bool> allFree = true;
+            std::size_t asked = 0;
+            forEachCoarseToFine(n, [&](std::size_t k) {
+                if (asked++ >= chordsBeforeHulls && chords.hasHulls())
+                {
+                    const auto shown = shownFree(k);
+                    if (!shown)
+                    {
+                        allFree = std::nullopt;
+                        return false;
+                    }
+                    if (*shown)
+                        return true;
+                }
+                allFree = chords.free(k, k);
+                return allFree == true;
+            });
+            return allFree;
+        }
 
         std::optional<bool> deformable(const ompl::geometric::PathGeometric &pathA,
                                        const ompl::geometric::PathGeometric &pathB, double uvdResolution, bool walk,
@@ -162,11 +228,7 @@ namespace ctopprm
             pb.resize(n);
             Chords chords(pa, pb, uvdResolution, ptc, scratch);
 
-            std::optional<bool> allFree = true;
-            forEachCoarseToFine(n, [&](std::size_t k) {
-                allFree = chords.free(k, k);
-                return allFree == true;
-            });
+            const std::optional<bool> allFree = equalFractionsFree(chords, pa, pb, n);
             if (allFree != false || !walk)
                 return allFree;
 
@@ -185,16 +247,16 @@ namespace ctopprm
             std::size_t hullsFrom = chords.hasHulls() ? 0 : n;
             // The last samples of the segments that hold a[i] and b[j]: a
             // hull's chords have their ends on one segment of each path.
-            std::size_t segmentEndA = chords.hasHulls() ? pa.lastOnSegment(0) : 0;
-            std::size_t segmentEndB = chords.hasHulls() ? pb.lastOnSegment(0) : 0;
+            std::size_t segmentEndA = chords.hasHulls() ? pa.onSegment(0).second : 0;
+            std::size_t segmentEndB = chords.hasHulls() ? pb.onSegment(0).second : 0;
             while (i + 1 < n || j + 1 < n)
             {
                 if (i >= hullsFrom)
                 {
                     if (i > segmentEndA)
-                        segmentEndA = pa.lastOnSegment(i);
+                        segmentEndA = pa.onSegment(i).second;
                     if (j > segmentEndB)
-                        segmentEndB = pb.lastOnSegment(j);
+                        segmentEndB = pb.onSegment(j).second;
                     const std::size_t run = std::min(segmentEndA - i, segmentEndB - j);
                     if (run >= minHullRun)
                     {

@@ -62,27 +62,39 @@ namespace ctopprm
         return segmentHint_;
     }
 
-    std::size_t ArcLengthSamples::lastOnSegment(std::size_t k) const
+    std::pair<std::size_t, std::size_t> ArcLengthSamples::onSegment(std::size_t k) const
     {
         if (cumulative_.size() < 2)
-            return count_ - 1;
+            return {0, count_ - 1};
         double at = 0.0;
         const std::size_t segment = segmentOf(k, at);
         const double total = cumulative_.back();
-        // A guess from the segment's end, then corrected to what segmentOf() says.
-        std::size_t last = k;
-        if (total > 0.0)
+        const double scale = static_cast<double>(count_ - 1);
+        // A sample is on the segment when cumulative_[segment] <= at <
+        // cumulative_[segment + 1] (the last segment takes the rest), with
+        // at computed as segmentOf() computes it: a guess from the
+        // segment's ends, then corrected by those comparisons.
+        auto position = [&](std::size_t i) { return total * static_cast<double>(i) / scale; };
+        auto guess = [&](double length) {
+            return std::clamp(static_cast<std::size_t>(std::max(0.0, std::floor(length / total * scale))),
+                              std::size_t{0}, k);
+        };
+        std::size_t first = segment == 0 || total <= 0.0 ? 0 : guess(cumulative_[segment]);
+        while (first > 0 && !(position(first - 1) < cumulative_[segment]))
+            --first;
+        while (first < k && position(first) < cumulative_[segment])
+            ++first;
+        std::size_t last = count_ - 1;
+        if (segment + 2 < cumulative_.size())
         {
-            const double end = cumulative_[segment + 1] / total * static_cast<double>(count_ - 1);
-            last = std::clamp(static_cast<std::size_t>(std::max(0.0, std::floor(end))), k, count_ - 1);
+            const double end = cumulative_[segment + 1];
+            last = std::clamp(static_cast<std::size_t>(std::max(0.0, std::floor(end / total * scale))), k, count_ - 1);
+            while (last > k && !(position(last) < end))
+                --last;
+            while (last + 1 < count_ && position(last + 1) < end)
+                ++last;
         }
-        else
-            last = count_ - 1;
-        while (last > k && segmentOf(last, at) != segment)
-            --last;
-        while (last + 1 < count_ && segmentOf(last + 1, at) == segment)
-            ++last;
-        return last;
+        return {first, last};
     }
 
     DensePoints::DensePoints(const ompl::geometric::PathGeometric &path, double spacing) : path_(path)

@@ -3,6 +3,7 @@
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/geometric/PathGeometric.h>
 
+#include <utility>
 #include <vector>
 
 namespace ctopprm
@@ -24,10 +25,10 @@ namespace ctopprm
         /// Writes sample \p k (< size()) into \p out. Not for concurrent
         /// calls: each remembers where its search ended.
         void state(std::size_t k, ompl::base::State *out) const;
-        /// The last sample (>= \p k) on the path segment that holds sample
-        /// \p k (< size()): the samples k .. lastOnSegment(k) lie on one
+        /// The first and the last sample on the path segment that holds
+        /// sample \p k (< size()): they and the samples between lie on one
         /// straight piece, the one state() interpolates them on.
-        std::size_t lastOnSegment(std::size_t k) const;
+        std::pair<std::size_t, std::size_t> onSegment(std::size_t k) const;
         const ompl::base::SpaceInformationPtr &spaceInformation() const { return path_.getSpaceInformation(); }
 
     private:

@@ -198,7 +198,8 @@ TEST(Deformation, ChordsBesideABlockedOneAreTestedFirstWhereItWasBlocked)
 TEST(Deformation, CertifiedHullsGiveTheAnswersOfChordByChordWithFewerMotionChecks)
 {
     // The pairs above: on either side of a box, on one side, blocked at
-    // equal fractions yet deformable, through different windows.
+    // equal fractions yet deformable, through different windows. Hulls are
+    // tried by the walk and by the chords of equal fractions.
     struct Pair
     {
         std::vector<test::Rect> obstacles;
@@ -233,6 +234,8 @@ TEST(Deformation, CertifiedHullsGiveTheAnswersOfChordByChordWithFewerMotionCheck
         EXPECT_EQ(answer, expected);
         EXPECT_EQ(uvdDeformable(polyline(certified, pair.b), polyline(certified, pair.a), 0.05, never, scratch),
                   expected);
+        EXPECT_EQ(uvdEqualFractionsFree(polyline(certified, pair.a), polyline(certified, pair.b), 0.05, never, scratch),
+                  uvdEqualFractionsFree(polyline(plain, pair.a), polyline(plain, pair.b), 0.05, never));
         plainMotions += middle.motions - before.motions;
         certifiedMotions += after.motions - middle.motions;
         hulls += after.hulls - middle.hulls;

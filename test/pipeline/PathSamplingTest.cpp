@@ -27,21 +27,27 @@ TEST(PathSampling, SamplesEvenlyByArcLengthAcrossCorners)
     si->freeState(s);
 }
 
-TEST(PathSampling, LastOnSegmentIsTheLastSampleBeforeTheNextSegment)
+TEST(PathSampling, OnSegmentGivesTheSamplesOfTheSegmentThatHoldsOne)
 {
     const auto si = test::planarWorld(5, 5, {});
     // Segments of length 2, 1 and 1: 9 samples 0.5 apart, the vertices at 0, 4, 6 and 8.
     const auto path = test::polyline(si, {{0, 0}, {2, 0}, {2, 1}, {3, 1}});
     const ArcLengthSamples samples(path, 9);
     // A sample on a vertex starts the segment after it; the last one ends the path.
-    const std::vector<std::size_t> expected{3, 3, 3, 3, 5, 5, 8, 8, 8};
+    using Run = std::pair<std::size_t, std::size_t>;
+    const std::vector<Run> expected{{0, 3}, {0, 3}, {0, 3}, {0, 3}, {4, 5}, {4, 5}, {6, 8}, {6, 8}, {6, 8}};
     for (std::size_t k = 0; k < expected.size(); ++k)
-        EXPECT_EQ(samples.lastOnSegment(k), expected[k]) << k;
+        EXPECT_EQ(samples.onSegment(k), expected[k]) << k;
     // Asked out of order, the same.
-    EXPECT_EQ(samples.lastOnSegment(7), 8u);
-    EXPECT_EQ(samples.lastOnSegment(1), 3u);
+    EXPECT_EQ(samples.onSegment(7), Run(6, 8));
+    EXPECT_EQ(samples.onSegment(1), Run(0, 3));
+    // Samples that fall between vertices.
+    const ArcLengthSamples coarse(path, 4);
+    EXPECT_EQ(coarse.onSegment(0), Run(0, 1));
+    EXPECT_EQ(coarse.onSegment(2), Run(2, 2));
+    EXPECT_EQ(coarse.onSegment(3), Run(3, 3));
     const auto point = test::polyline(si, {{1, 1}});
-    EXPECT_EQ(ArcLengthSamples(point, 4).lastOnSegment(2), 3u);
+    EXPECT_EQ(ArcLengthSamples(point, 4).onSegment(2), Run(0, 3));
 }
 
 TEST(PathSampling, DensePointsKeepTheVerticesAndSplitEachSegment)
