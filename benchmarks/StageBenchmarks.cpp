@@ -191,9 +191,11 @@ namespace
         const bool same = state.range(1) == 1;
         const auto &a = s.distinct[0];
         const auto &b = same ? s.distinct[0] : s.distinct[1];
+        // The scratch states kept from check to check, as the filtering keeps them.
+        UvdScratch scratch(a.getSpaceInformation());
         const CheckCounts before = threadCheckCounts();
         for (auto _ : state)
-            benchmark::DoNotOptimize(uvdDeformable(a, b, s.resolution, never));
+            benchmark::DoNotOptimize(uvdDeformable(a, b, s.resolution, never, scratch));
         reportChecks(state, before);
     }
 
