@@ -11,6 +11,7 @@
 #include "pipeline/PathGraph.h"
 #include "pipeline/Roadmap.h"
 #include "pipeline/SeededSampler.h"
+#include "pipeline/StatePool.h"
 
 #include <ctopprm/scene/SceneLoader.h>
 #include <ctopprm/scene/SceneSetup.h>
@@ -192,10 +193,10 @@ namespace
         const auto &a = s.distinct[0];
         const auto &b = same ? s.distinct[0] : s.distinct[1];
         // The scratch states kept from check to check, as the filtering keeps them.
-        UvdScratch scratch(a.getSpaceInformation());
+        StatePool pool(a.getSpaceInformation());
         const CheckCounts before = threadCheckCounts();
         for (auto _ : state)
-            benchmark::DoNotOptimize(uvdDeformable(a, b, s.resolution, never, scratch));
+            benchmark::DoNotOptimize(uvdDeformable(a, b, s.resolution, never, pool));
         reportChecks(state, before);
     }
 

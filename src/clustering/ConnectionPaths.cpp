@@ -6,11 +6,7 @@
 namespace ctopprm
 {
     ConnectionPaths::ConnectionPaths(const Roadmap &roadmap, double uvdResolution, PlannerStatistics &statistics)
-        : roadmap_(roadmap)
-        , uvdResolution_(uvdResolution)
-        , statistics_(statistics)
-        , pool_(roadmap.spaceInformation())
-        , scratch_(roadmap.spaceInformation())
+        : roadmap_(roadmap), uvdResolution_(uvdResolution), statistics_(statistics), pool_(roadmap.spaceInformation())
     {}
 
     std::shared_ptr<const ompl::geometric::PathGeometric>
@@ -79,7 +75,7 @@ namespace ctopprm
         // "Connections deformable before shortening").
         const auto rawFirst = toPath(roadmap_, key.first);
         const auto rawSecond = toPath(roadmap_, key.second);
-        const auto freeAsTheyAre = uvdEqualFractionsFree(rawFirst, rawSecond, uvdResolution_, ptc, scratch_);
+        const auto freeAsTheyAre = uvdEqualFractionsFree(rawFirst, rawSecond, uvdResolution_, ptc, pool_);
         statistics_.add(Statistic::uvdChecks, 1);
         if (freeAsTheyAre == true && !ptc)
         {
@@ -88,7 +84,7 @@ namespace ctopprm
         }
         const auto first = shortened(key.first, rawFirst, ptc);
         const auto second = shortened(key.second, rawSecond, ptc);
-        const auto answer = uvdDeformable(*first, *second, uvdResolution_, ptc, scratch_);
+        const auto answer = uvdDeformable(*first, *second, uvdResolution_, ptc, pool_);
         statistics_.add(Statistic::uvdChecks, 1);
         // A shortening cut short by ptc gives paths that are not the connection's: forget both.
         if (answer && !ptc)

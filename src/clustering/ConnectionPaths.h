@@ -1,7 +1,6 @@
 #pragma once
 
 #include "clustering/Clustering.h"
-#include "pipeline/Deformation.h"
 #include "pipeline/StatePool.h"
 
 #include <ctopprm/PlannerStatistics.h>
@@ -65,8 +64,7 @@ namespace ctopprm
         const Roadmap &roadmap_;
         double uvdResolution_;
         PlannerStatistics &statistics_;
-        StatePool pool_;     ///< the shortenings' scratch states
-        UvdScratch scratch_; ///< the UVD checks' scratch states
+        StatePool pool_; ///< the shortenings' and the UVD checks' scratch states
         std::map<std::vector<Vertex>, std::shared_ptr<const ompl::geometric::PathGeometric>> paths_;
         std::map<std::pair<std::vector<Vertex>, std::vector<Vertex>>, bool> deformable_;
     };

@@ -4,6 +4,7 @@
 
 #include "pipeline/PathSampling.h"
 #include "pipeline/PeriodicCheck.h"
+#include "pipeline/StatePool.h"
 
 #include <algorithm>
 #include <array>
@@ -25,12 +26,13 @@ namespace ctopprm
         {
         public:
             Chords(const ArcLengthSamples &a, const ArcLengthSamples &b, double uvdResolution,
-                   const ompl::base::PlannerTerminationCondition &ptc, UvdScratch &scratch)
+                   const ompl::base::PlannerTerminationCondition &ptc, StatePool &pool)
                 : a_(a)
                 , b_(b)
                 , uvdResolution_(uvdResolution)
                 , stop_(ptc, 32)
-                , states_(scratch.states())
+                , held_{PooledState(pool), PooledState(pool), PooledState(pool), PooledState(pool)}
+                , states_{held_[0].get(), held_[1].get(), held_[2].get(), held_[3].get()}
                 , hulls_(hullValidatorOf(*a.spaceInformation()))
             {}
             Chords(const Chords &) = delete;
@@ -127,7 +129,8 @@ namespace ctopprm
             double uvdResolution_;
             PeriodicCheck stop_;
             /// A chord's ends and a point of it that is not a free motion, or a hull's corners.
-            const std::array<ompl::base::State *, 4> &states_;
+            const std::array<PooledState, 4> held_;
+            const std::array<ompl::base::State *, 4> states_;
             const HullValidator *hulls_; ///< the motion validator's hulls; null when it has none
             struct Tested
             {
@@ -211,7 +214,7 @@ namespace ctopprm
 
         std::optional<bool> deformable(const ompl::geometric::PathGeometric &pathA,
                                        const ompl::geometric::PathGeometric &pathB, double uvdResolution, bool walk,
-                                       const ompl::base::PlannerTerminationCondition &ptc, UvdScratch &scratch)
+                                       const ompl::base::PlannerTerminationCondition &ptc, StatePool &pool)
         {
             // Each path's arc lengths once: its length, the sample count and
             // the band read them (a path's length is a pass over its states).
@@ -226,7 +229,7 @@ namespace ctopprm
             const auto n = std::max<std::size_t>(static_cast<std::size_t>(std::ceil(longest / uvdResolution)) + 1, 2);
             pa.resize(n);
             pb.resize(n);
-            Chords chords(pa, pb, uvdResolution, ptc, scratch);
+            Chords chords(pa, pb, uvdResolution, ptc, pool);
 
             const std::optional<bool> allFree = equalFractionsFree(chords, pa, pb, n);
             if (allFree != false || !walk)
@@ -300,44 +303,32 @@ namespace ctopprm
         }
     } // namespace
 
-    UvdScratch::UvdScratch(ompl::base::SpaceInformationPtr si) : si_(std::move(si))
-    {
-        for (auto *&state : states_)
-            state = si_->allocState();
-    }
-
-    UvdScratch::~UvdScratch()
-    {
-        for (auto *state : states_)
-            si_->freeState(state);
-    }
-
     std::optional<bool> uvdDeformable(const ompl::geometric::PathGeometric &a, const ompl::geometric::PathGeometric &b,
                                       double uvdResolution, const ompl::base::PlannerTerminationCondition &ptc,
-                                      UvdScratch &scratch)
+                                      StatePool &pool)
     {
-        return deformable(a, b, uvdResolution, true, ptc, scratch);
+        return deformable(a, b, uvdResolution, true, ptc, pool);
     }
 
     std::optional<bool> uvdDeformable(const ompl::geometric::PathGeometric &a, const ompl::geometric::PathGeometric &b,
                                       double uvdResolution, const ompl::base::PlannerTerminationCondition &ptc)
     {
-        UvdScratch scratch(a.getSpaceInformation());
-        return uvdDeformable(a, b, uvdResolution, ptc, scratch);
+        StatePool pool(a.getSpaceInformation());
+        return uvdDeformable(a, b, uvdResolution, ptc, pool);
     }
 
     std::optional<bool> uvdEqualFractionsFree(const ompl::geometric::PathGeometric &a,
                                               const ompl::geometric::PathGeometric &b, double uvdResolution,
-                                              const ompl::base::PlannerTerminationCondition &ptc, UvdScratch &scratch)
+                                              const ompl::base::PlannerTerminationCondition &ptc, StatePool &pool)
     {
-        return deformable(a, b, uvdResolution, false, ptc, scratch);
+        return deformable(a, b, uvdResolution, false, ptc, pool);
     }
 
     std::optional<bool> uvdEqualFractionsFree(const ompl::geometric::PathGeometric &a,
                                               const ompl::geometric::PathGeometric &b, double uvdResolution,
                                               const ompl::base::PlannerTerminationCondition &ptc)
     {
-        UvdScratch scratch(a.getSpaceInformation());
-        return uvdEqualFractionsFree(a, b, uvdResolution, ptc, scratch);
+        StatePool pool(a.getSpaceInformation());
+        return uvdEqualFractionsFree(a, b, uvdResolution, ptc, pool);
     }
 } // namespace ctopprm

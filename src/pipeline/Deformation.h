@@ -3,30 +3,12 @@
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/geometric/PathGeometric.h>
 
-#include <array>
 #include <optional>
 #include <vector>
 
 namespace ctopprm
 {
-    /// The states a UVD check writes (a chord's ends and points, a hull's
-    /// corners), kept for the next check: the filtering makes thousands a
-    /// solve, and four states made and freed for each cost the poles'
-    /// filtering more than its hulls saved. Not for two checks at once.
-    class UvdScratch
-    {
-    public:
-        explicit UvdScratch(ompl::base::SpaceInformationPtr si);
-        ~UvdScratch();
-        UvdScratch(const UvdScratch &) = delete;
-        UvdScratch &operator=(const UvdScratch &) = delete;
-
-        const std::array<ompl::base::State *, 4> &states() const { return states_; }
-
-    private:
-        ompl::base::SpaceInformationPtr si_;
-        std::array<ompl::base::State *, 4> states_{};
-    };
+    class StatePool;
 
     /// Uniform visibility deformation (Zhou et al., RAPTOR, T-RO 2021; used
     /// by CTopPRM): two paths with common ends are in one class when one can
@@ -59,10 +41,13 @@ namespace ctopprm
     /// answer was known.
     std::optional<bool> uvdDeformable(const ompl::geometric::PathGeometric &a, const ompl::geometric::PathGeometric &b,
                                       double uvdResolution, const ompl::base::PlannerTerminationCondition &ptc);
-    /// uvdDeformable() writing into \p scratch (of the paths' space).
+    /// uvdDeformable() with its scratch states (a chord's ends and points,
+    /// a hull's corners) from \p pool, of the paths' space: the filtering
+    /// makes thousands of checks a solve, and four states made and freed
+    /// for each cost the poles more than the hulls saved.
     std::optional<bool> uvdDeformable(const ompl::geometric::PathGeometric &a, const ompl::geometric::PathGeometric &b,
                                       double uvdResolution, const ompl::base::PlannerTerminationCondition &ptc,
-                                      UvdScratch &scratch);
+                                      StatePool &pool);
 
     /// The first test of uvdDeformable() alone: whether every chord of equal
     /// fractions is free, the paper's UVD test. True implies uvdDeformable()
@@ -70,10 +55,10 @@ namespace ctopprm
     std::optional<bool> uvdEqualFractionsFree(const ompl::geometric::PathGeometric &a,
                                               const ompl::geometric::PathGeometric &b, double uvdResolution,
                                               const ompl::base::PlannerTerminationCondition &ptc);
-    /// uvdEqualFractionsFree() writing into \p scratch (of the paths' space).
+    /// uvdEqualFractionsFree() with its scratch states from \p pool.
     std::optional<bool> uvdEqualFractionsFree(const ompl::geometric::PathGeometric &a,
                                               const ompl::geometric::PathGeometric &b, double uvdResolution,
-                                              const ompl::base::PlannerTerminationCondition &ptc, UvdScratch &scratch);
+                                              const ompl::base::PlannerTerminationCondition &ptc, StatePool &pool);
 
     /// Calls \p visit(k) for the fractions k = 0..n-1 in the order in which
     /// uvdDeformable() tests them: every 2^j-th index for decreasing j, each

@@ -254,7 +254,7 @@ namespace ctopprm
             // kept (on the poles a sixth of a solve's state copies were
             // candidates' profiles).
             std::optional<ompl::geometric::PathGeometric> profile;
-            std::optional<UvdScratch> scratch;
+            std::optional<StatePool> checkStates; ///< the UVD checks' scratch states
             std::vector<std::pair<double, std::size_t>> nearest;
             for (const auto index : order)
             {
@@ -269,7 +269,7 @@ namespace ctopprm
                     if (!profile)
                     {
                         profile.emplace(candidate.path.getSpaceInformation());
-                        scratch.emplace(candidate.path.getSpaceInformation());
+                        checkStates.emplace(candidate.path.getSpaceInformation());
                     }
                     writeProfile(candidate.path, *profile);
                     nearest.clear();
@@ -283,8 +283,8 @@ namespace ctopprm
                         const auto &other = candidates[kept[k]].path;
                         const auto deformable =
                             tried < walkNearest
-                                ? uvdDeformable(candidate.path, other, uvdResolution, ptc, *scratch)
-                                : uvdEqualFractionsFree(candidate.path, other, uvdResolution, ptc, *scratch);
+                                ? uvdDeformable(candidate.path, other, uvdResolution, ptc, *checkStates)
+                                : uvdEqualFractionsFree(candidate.path, other, uvdResolution, ptc, *checkStates);
                         statistics.add(Statistic::uvdChecks, 1);
                         if (!deformable)
                             break;

@@ -75,11 +75,11 @@ namespace ctopprm
         // at computed as segmentOf() computes it: a guess from the
         // segment's ends, then corrected by those comparisons.
         auto position = [&](std::size_t i) { return total * static_cast<double>(i) / scale; };
-        auto guess = [&](double length) {
-            return std::clamp(static_cast<std::size_t>(std::max(0.0, std::floor(length / total * scale))),
-                              std::size_t{0}, k);
+        // The sample at or before arc length \p length, roughly.
+        auto near = [&](double length) {
+            return static_cast<std::size_t>(std::max(0.0, std::floor(length / total * scale)));
         };
-        std::size_t first = segment == 0 || total <= 0.0 ? 0 : guess(cumulative_[segment]);
+        std::size_t first = segment == 0 || total <= 0.0 ? 0 : std::min(near(cumulative_[segment]), k);
         while (first > 0 && !(position(first - 1) < cumulative_[segment]))
             --first;
         while (first < k && position(first) < cumulative_[segment])
@@ -88,7 +88,7 @@ namespace ctopprm
         if (segment + 2 < cumulative_.size())
         {
             const double end = cumulative_[segment + 1];
-            last = std::clamp(static_cast<std::size_t>(std::max(0.0, std::floor(end / total * scale))), k, count_ - 1);
+            last = std::clamp(near(end), k, count_ - 1);
             while (last > k && !(position(last) < end))
                 --last;
             while (last + 1 < count_ && position(last + 1) < end)

@@ -53,9 +53,8 @@ namespace ctopprm
         if (&path == &source)
             return;
         give(path);
-        auto &states = path.getStates();
-        states.reserve(source.getStateCount());
+        path.getStates().reserve(source.getStateCount());
         for (std::size_t i = 0; i < source.getStateCount(); ++i)
-            states.push_back(copy(source.getState(static_cast<unsigned int>(i))));
+            append(path, source.getState(static_cast<unsigned int>(i)));
     }
 } // namespace ctopprm

@@ -1,6 +1,7 @@
 #include "pipeline/Deformation.h"
 
 #include "pipeline/CheckCounts.h"
+#include "pipeline/StatePool.h"
 
 #include "TestWorlds.h"
 
@@ -226,15 +227,13 @@ TEST(Deformation, CertifiedHullsGiveTheAnswersOfChordByChordWithFewerMotionCheck
         const auto before = threadCheckCounts();
         const auto expected = uvdDeformable(polyline(plain, pair.a), polyline(plain, pair.b), 0.05, never);
         const auto middle = threadCheckCounts();
-        UvdScratch scratch(certified);
-        const auto answer =
-            uvdDeformable(polyline(certified, pair.a), polyline(certified, pair.b), 0.05, never, scratch);
+        StatePool pool(certified);
+        const auto answer = uvdDeformable(polyline(certified, pair.a), polyline(certified, pair.b), 0.05, never, pool);
         const auto after = threadCheckCounts();
         ASSERT_TRUE(expected.has_value());
         EXPECT_EQ(answer, expected);
-        EXPECT_EQ(uvdDeformable(polyline(certified, pair.b), polyline(certified, pair.a), 0.05, never, scratch),
-                  expected);
-        EXPECT_EQ(uvdEqualFractionsFree(polyline(certified, pair.a), polyline(certified, pair.b), 0.05, never, scratch),
+        EXPECT_EQ(uvdDeformable(polyline(certified, pair.b), polyline(certified, pair.a), 0.05, never, pool), expected);
+        EXPECT_EQ(uvdEqualFractionsFree(polyline(certified, pair.a), polyline(certified, pair.b), 0.05, never, pool),
                   uvdEqualFractionsFree(polyline(plain, pair.a), polyline(plain, pair.b), 0.05, never));
         plainMotions += middle.motions - before.motions;
         certifiedMotions += after.motions - middle.motions;
