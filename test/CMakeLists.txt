@@ -35,6 +35,7 @@ add_executable(ctopprm_scene_tests
   scene/WallDecompositionTest.cpp
   scene/CollisionWorldTest.cpp
   scene/UniformGridTest.cpp
+  scene/AabbTreeTest.cpp
   scene/CollisionBackendsTest.cpp
   scene/PrimitiveDistanceTest.cpp
   scene/HullDistanceTest.cpp

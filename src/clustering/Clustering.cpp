@@ -7,6 +7,7 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <numeric>
 #include <optional>
 #include <queue>
 
@@ -84,8 +85,16 @@ namespace ctopprm
                                             const ompl::base::PlannerTerminationCondition &ptc,
                                             const BridgeDistance &bridgeDistance)
     {
-        std::map<std::pair<int, int>, Connection> pairs;
-        std::map<std::pair<int, int>, std::vector<ClusterBridge>> bridges;
+        // The bridges, sorted by their pair of clusters (in edge order within
+        // a pair), one run a pair: a pass over an array where a map of pairs
+        // and a list of bridges for each cost a search and an allocation per
+        // edge (4 % of a poles solve).
+        struct PairBridge
+        {
+            std::pair<int, int> clusters;
+            ClusterBridge bridge;
+        };
+        std::vector<PairBridge> bridges;
         PeriodicCheck stop(ptc, 256);
         for (const auto e : boost::make_iterator_range(boost::edges(graph)))
         {
@@ -98,38 +107,59 @@ namespace ctopprm
                 continue;
             if (c.cluster[u] > c.cluster[v])
                 std::swap(u, v);
-            const ClusterBridge bridge{u, v, c.distance[u] + graph[e].length + c.distance[v]};
-            const auto key = std::make_pair(c.cluster[u], c.cluster[v]);
-            if (bridgeDistance)
-                bridges[key].push_back(bridge);
-            const auto [it, isNew] = pairs.try_emplace(key, Connection{key.first, key.second, bridge, bridge});
-            if (isNew)
-                continue;
-            if (bridge.cost < it->second.shortest.cost)
-                it->second.shortest = bridge;
-            if (bridge.cost > it->second.longest.cost)
-                it->second.longest = bridge;
+            bridges.push_back({{c.cluster[u], c.cluster[v]}, {u, v, c.distance[u] + graph[e].length + c.distance[v]}});
+        }
+        // Two stable counting sorts, by the second cluster and then by the
+        // first: linear in the bridges and the clusters.
+        const auto clusters = static_cast<std::size_t>(c.clusterCount());
+        std::vector<PairBridge> sorted(bridges.size());
+        std::vector<std::size_t> place(clusters + 1);
+        for (const auto key : {&std::pair<int, int>::second, &std::pair<int, int>::first})
+        {
+            std::fill(place.begin(), place.end(), 0);
+            for (const auto &x : bridges)
+                ++place[static_cast<std::size_t>(x.clusters.*key) + 1];
+            std::partial_sum(place.begin(), place.end(), place.begin());
+            for (const auto &x : bridges)
+                sorted[place[static_cast<std::size_t>(x.clusters.*key)]++] = x;
+            bridges.swap(sorted);
         }
         std::vector<Connection> connections;
-        for (auto &[key, connection] : pairs)
+        for (std::size_t run = 0; run < bridges.size();)
         {
-            connections.push_back(connection);
-            if (!bridgeDistance)
-                continue;
-            const ClusterBridge *farthest = nullptr;
-            double far = -1.0;
-            for (const auto &bridge : bridges[key])
+            std::size_t end = run + 1;
+            while (end < bridges.size() && bridges[end].clusters == bridges[run].clusters)
+                ++end;
+            const auto [a, b] = bridges[run].clusters;
+            Connection connection{a, b, bridges[run].bridge, bridges[run].bridge};
+            for (std::size_t k = run + 1; k < end; ++k)
             {
-                const double d = bridgeDistance(connection.shortest, bridge);
-                if (d > far)
-                {
-                    far = d;
-                    farthest = &bridge;
-                }
+                const auto &bridge = bridges[k].bridge;
+                if (bridge.cost < connection.shortest.cost)
+                    connection.shortest = bridge;
+                if (bridge.cost > connection.longest.cost)
+                    connection.longest = bridge;
             }
-            auto same = [](const ClusterBridge &x, const ClusterBridge &y) { return x.u == y.u && x.v == y.v; };
-            if (farthest != nullptr && !same(*farthest, connection.shortest) && !same(*farthest, connection.longest))
-                connections.push_back(Connection{key.first, key.second, connection.shortest, *farthest});
+            connections.push_back(connection);
+            if (bridgeDistance)
+            {
+                const ClusterBridge *farthest = nullptr;
+                double far = -1.0;
+                for (std::size_t k = run; k < end; ++k)
+                {
+                    const double d = bridgeDistance(connection.shortest, bridges[k].bridge);
+                    if (d > far)
+                    {
+                        far = d;
+                        farthest = &bridges[k].bridge;
+                    }
+                }
+                auto same = [](const ClusterBridge &x, const ClusterBridge &y) { return x.u == y.u && x.v == y.v; };
+                if (farthest != nullptr && !same(*farthest, connection.shortest) &&
+                    !same(*farthest, connection.longest))
+                    connections.push_back(Connection{a, b, connection.shortest, *farthest});
+            }
+            run = end;
         }
         return connections;
     }

@@ -13,6 +13,9 @@ namespace ctopprm::scene
         nodes_.reserve(2 * boxes.size());
         nodes_.push_back({boxes.front(), 0, 0});
         build(boxes, 0, 0, static_cast<std::uint32_t>(boxes.size()));
+        leafBoxes_.reserve(boxes.size());
+        for (const auto i : order_)
+            leafBoxes_.push_back(boxes[i]);
     }
 
     void AabbTree::build(const std::vector<AlignedBox> &boxes, std::uint32_t node, std::uint32_t begin,

@@ -27,13 +27,12 @@ namespace ctopprm::scene
             while (top > 0)
             {
                 const Node &node = nodes_[stack[--top]];
-                if ((node.bounds.min.array() > query.max.array()).any() ||
-                    (node.bounds.max.array() < query.min.array()).any())
+                if (!node.bounds.overlaps(query))
                     continue;
                 if (node.count > 0)
                 {
                     for (std::uint32_t i = node.first; i < node.first + node.count; ++i)
-                        if (!visit(order_[i]))
+                        if (leafBoxes_[i].overlaps(query) && !visit(order_[i]))
                             return false;
                     continue;
                 }
@@ -56,5 +55,6 @@ namespace ctopprm::scene
 
         std::vector<Node> nodes_;
         std::vector<std::uint32_t> order_;
+        std::vector<AlignedBox> leafBoxes_; ///< boxes[order_[i]] at i: a leaf's boxes side by side
     };
 } // namespace ctopprm::scene

@@ -34,12 +34,7 @@ namespace ctopprm::scene
         if (a == b)
             if (const auto inGrid = grid_.visitOverlapping(swept, clear))
                 return *inGrid;
-        return tree_.visitOverlapping(swept, [&](std::uint32_t i) {
-            const auto &box = bounds_[i];
-            if ((box.min.array() > swept.max.array()).any() || (box.max.array() < swept.min.array()).any())
-                return true;
-            return clear(i);
-        });
+        return tree_.visitOverlapping(swept, clear);
     }
 
     bool PrimitiveWorld::hullFree(const Eigen::Vector3d *points, std::size_t count, double radius) const
@@ -54,9 +49,6 @@ namespace ctopprm::scene
         swept.min -= r;
         swept.max += r;
         return tree_.visitOverlapping(swept, [&](std::uint32_t i) {
-            const auto &box = bounds_[i];
-            if ((box.min.array() > swept.max.array()).any() || (box.max.array() < swept.min.array()).any())
-                return true;
             return std::visit([&](const auto &shape) { return hullFarther(points, count, shape, radius); },
                               primitives_[i]);
         });

@@ -30,7 +30,7 @@ namespace ctopprm::scene
         /// an axis, eight in all.
         template <typename Visit> std::optional<bool> visitOverlapping(const AlignedBox &query, Visit &&visit) const
         {
-            if (boxes_.empty() || !overlaps(query, bounds_))
+            if (boxes_.empty() || !query.overlaps(bounds_))
                 return true;
             if (((query.max - query.min).array() > cellSize_).any())
                 return std::nullopt;
@@ -45,7 +45,7 @@ namespace ctopprm::scene
                         {
                             const std::uint32_t b = items_[k];
                             const AlignedBox &box = boxes_[b];
-                            if (!overlaps(query, box))
+                            if (!query.overlaps(box))
                                 continue;
                             // A box that meets several of the cells is visited
                             // in the one holding the low corner of its overlap
@@ -61,11 +61,6 @@ namespace ctopprm::scene
 
     private:
         using Cell = std::array<int, 3>;
-
-        static bool overlaps(const AlignedBox &a, const AlignedBox &b)
-        {
-            return !((a.min.array() > b.max.array()).any() || (a.max.array() < b.min.array()).any());
-        }
 
         /// The cell holding \p p, clamped to the grid.
         Cell cellOf(const Eigen::Vector3d &p) const

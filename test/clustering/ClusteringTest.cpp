@@ -8,6 +8,8 @@
 
 #include <cmath>
 
+#include <map>
+
 #include <set>
 
 #include <tuple>
@@ -255,6 +257,46 @@ TEST(Clustering, ListsAPairAgainWithItsBridgeFarthestFromPMin)
     EXPECT_DOUBLE_EQ(connections[1].longest.cost, 4.0);
     // Without a distance, one entry per pair.
     EXPECT_EQ(findConnections(g, c, ompl::base::plannerNonTerminatingCondition()).size(), 1u);
+}
+
+TEST(Clustering, ListsEachTouchingPairOnceInOrderWithItsFirstCheapestAndDearestBridge)
+{
+    for (unsigned int seed = 1; seed <= 20; ++seed)
+    {
+        const auto g = randomGraph(60, 150, seed);
+        const auto c = clusterRoadmap(g, {0, 10, 20, 30, 40, 50}, ompl::base::plannerNonTerminatingCondition());
+        // Brute force: every bridge of every pair, in edge order.
+        std::map<std::pair<int, int>, std::vector<ClusterBridge>> bridges;
+        for (const auto e : boost::make_iterator_range(boost::edges(g)))
+        {
+            Vertex u = boost::source(e, g);
+            Vertex v = boost::target(e, g);
+            if (c.cluster[u] == Clustering::unreached || c.cluster[v] == Clustering::unreached ||
+                c.cluster[u] == c.cluster[v])
+                continue;
+            if (c.cluster[u] > c.cluster[v])
+                std::swap(u, v);
+            bridges[{c.cluster[u], c.cluster[v]}].push_back({u, v, c.distance[u] + g[e].length + c.distance[v]});
+        }
+        const auto connections = findConnections(g, c, ompl::base::plannerNonTerminatingCondition());
+        ASSERT_EQ(connections.size(), bridges.size()) << "seed " << seed;
+        std::size_t k = 0;
+        for (const auto &[pair, list] : bridges)
+        {
+            const auto &connection = connections[k++];
+            EXPECT_EQ(std::make_pair(connection.a, connection.b), pair) << "seed " << seed;
+            // The first of equal costs in edge order.
+            auto cheaper = [](const ClusterBridge &x, const ClusterBridge &y) { return x.cost < y.cost; };
+            const auto &shortest = *std::min_element(list.begin(), list.end(), cheaper);
+            const auto &longest = *std::max_element(list.begin(), list.end(), cheaper);
+            EXPECT_EQ(std::make_tuple(connection.shortest.u, connection.shortest.v),
+                      std::make_tuple(shortest.u, shortest.v))
+                << "seed " << seed;
+            EXPECT_EQ(std::make_tuple(connection.longest.u, connection.longest.v),
+                      std::make_tuple(longest.u, longest.v))
+                << "seed " << seed;
+        }
+    }
 }
 
 TEST(Clustering, StopsWhenTheTimeIsUpLeavingVerticesUnreached)

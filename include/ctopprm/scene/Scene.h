@@ -28,6 +28,12 @@ namespace ctopprm::scene
         Eigen::Vector3d max;
 
         bool contains(const Eigen::Vector3d &p) const;
+        /// Whether the two closed boxes share a point (inline: the collision
+        /// back end's broad phase asks it several times a check).
+        bool overlaps(const AlignedBox &other) const
+        {
+            return !((min.array() > other.max.array()).any() || (max.array() < other.min.array()).any());
+        }
         Eigen::Vector3d size() const { return max - min; }
         Eigen::Vector3d center() const { return 0.5 * (min + max); }
     };
