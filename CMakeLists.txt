@@ -50,6 +50,7 @@ set(warnings -Wall -Wextra -Wpedantic -Wshadow)
 add_library(ctopprm
   # the public API: the planners' base, settings, statistics and registry
   src/MultiPathPlanner.cpp
+  src/RawPaths.cpp
   src/PlannerSettings.cpp
   src/PlannerRegistry.cpp
   src/PlannerDataProperties.cpp

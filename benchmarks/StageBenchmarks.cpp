@@ -47,7 +47,7 @@ namespace
         std::unique_ptr<ConnectionPaths> paths;
         Clustering clustering;
         PathGraph graph;
-        std::vector<ompl::geometric::PathGeometric> raw;
+        RawPaths raw;
         std::vector<ompl::geometric::PathGeometric> distinct;
         ompl::base::State *start;
         ompl::base::State *goal;
@@ -67,7 +67,7 @@ namespace
             graph = buildClusterGraph(*roadmap, clustering, findConnections(roadmap->graph(), clustering, never),
                                       *paths, never);
             raw = assemblePaths(space.si, graph, search());
-            distinct = filterPaths(raw, filterSettings(), never, statistics);
+            distinct = filterPaths(raw.paths(), filterSettings(), never, statistics);
         }
         ~Stages()
         {
@@ -214,7 +214,7 @@ namespace
         auto &s = stages(sceneName(state));
         const CheckCounts before = threadCheckCounts();
         for (auto _ : state)
-            benchmark::DoNotOptimize(filterPaths(s.raw, s.filterSettings(), never, s.statistics));
+            benchmark::DoNotOptimize(filterPaths(s.raw.paths(), s.filterSettings(), never, s.statistics));
         state.counters["raw paths"] = static_cast<double>(s.raw.size());
         reportChecks(state, before);
     }

@@ -70,7 +70,7 @@ namespace ctopprm
                                                connectionPaths, context.ptc);
     }
 
-    std::vector<ompl::geometric::PathGeometric> CTopPRM::findRawPaths(const SolveContext &context)
+    RawPaths CTopPRM::findRawPaths(const SolveContext &context)
     {
         // The cluster graph has portals: a branch is measured through the
         // bridges between its clusters, not through their centroids.

@@ -234,7 +234,7 @@ namespace ctopprm
             StageTimer timer(statistics_, clusteringStage);
             prepareSearch(context);
         }
-        std::vector<ompl::geometric::PathGeometric> raw;
+        RawPaths raw;
         // A search after the time is up finds nothing, and a stopped
         // prepareSearch() may have left nothing to search.
         if (!ptc)
@@ -243,11 +243,11 @@ namespace ctopprm
             raw = findRawPaths(context);
         }
         if (observer_)
-            observer_(PathStage::raw, 0, raw);
+            observer_(PathStage::raw, 0, raw.paths());
         auto fallback = roadmapPath();
         if (!fallback && !raw.empty())
-            fallback = raw.front();
-        auto classes = firstClasses(std::move(raw), std::move(fallback), context.uvdResolution, ptc);
+            fallback = raw.paths().front();
+        auto classes = firstClasses(raw, std::move(fallback), context.uvdResolution, ptc);
         statistics_.set(Statistic::rounds, 1);
         publish(classes, false);
         if (passLimit() > 1)
@@ -265,13 +265,12 @@ namespace ctopprm
     }
 
     std::vector<ompl::geometric::PathGeometric>
-    MultiPathPlanner::firstClasses(std::vector<ompl::geometric::PathGeometric> raw,
-                                   std::optional<ompl::geometric::PathGeometric> fallback, double uvdResolution,
-                                   const ompl::base::PlannerTerminationCondition &ptc)
+    MultiPathPlanner::firstClasses(const RawPaths &raw, std::optional<ompl::geometric::PathGeometric> fallback,
+                                   double uvdResolution, const ompl::base::PlannerTerminationCondition &ptc)
     {
         StageTimer timer(statistics_, filteringStage);
         statistics_.add(Statistic::rawPaths, static_cast<double>(raw.size()));
-        auto paths = filterPaths(std::move(raw), filterSettings(uvdResolution), ptc, statistics_, observer_);
+        auto paths = filterPaths(raw.paths(), filterSettings(uvdResolution), ptc, statistics_, observer_);
         if (paths.empty() && fallback)
         {
             OMPL_INFORM("%s: no distinct path finished; returning a roadmap path", getName().c_str());
@@ -298,7 +297,7 @@ namespace ctopprm
             }
             if (ptc)
                 return;
-            std::vector<ompl::geometric::PathGeometric> raw;
+            RawPaths raw;
             {
                 StageTimer timer(statistics_, pathSearchStage);
                 raw = findRawPaths(context);
@@ -308,7 +307,7 @@ namespace ctopprm
             StageTimer timer(statistics_, filteringStage);
             statistics_.add(Statistic::rawPaths, static_cast<double>(raw.size()));
             const auto settings = filterSettings(context.uvdResolution);
-            auto found = filterPaths(std::move(raw), settings, ptc, statistics_);
+            auto found = filterPaths(raw.paths(), settings, ptc, statistics_);
             classes = mergeClasses(classes, std::move(found), settings, ptc, statistics_,
                                    [this](const auto &path) { reportNewClass(path); });
             statistics_.add(Statistic::rounds, 1);

@@ -6,6 +6,7 @@ add_executable(ctopprm_tests
   PlannerSettingsTest.cpp
   CTopPRMTest.cpp
   MultiPathPlannerTest.cpp
+  RawPathsTest.cpp
   pipeline/PeriodicCheckTest.cpp
   pipeline/StatePoolTest.cpp
   pipeline/RandomSourceTest.cpp

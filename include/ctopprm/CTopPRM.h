@@ -58,7 +58,7 @@ namespace ctopprm
     protected:
         bool buildRoadmap(const SolveContext &context) override;
         void prepareSearch(const SolveContext &context) override;
-        std::vector<ompl::geometric::PathGeometric> findRawPaths(const SolveContext &context) override;
+        RawPaths findRawPaths(const SolveContext &context) override;
         std::optional<ompl::geometric::PathGeometric> roadmapPath() const override;
         void releaseRun() override;
         unsigned int passLimit() const override;

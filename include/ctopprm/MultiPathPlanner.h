@@ -8,6 +8,7 @@
 #include <ctopprm/PathStage.h>
 #include <ctopprm/PlannerSettings.h>
 #include <ctopprm/PlannerStatistics.h>
+#include <ctopprm/RawPaths.h>
 
 #include <ompl/base/Planner.h>
 #include <ompl/geometric/PathGeometric.h>
@@ -90,7 +91,7 @@ namespace ctopprm
         /// The stages between the roadmap and the search (CTopPRM's clustering); none by default.
         virtual void prepareSearch(const SolveContext &context);
         /// The candidate paths, start to goal, before filtering.
-        virtual std::vector<ompl::geometric::PathGeometric> findRawPaths(const SolveContext &context) = 0;
+        virtual RawPaths findRawPaths(const SolveContext &context) = 0;
         /// The most passes of a solve, the first included. Beyond one, the
         /// solve plans anytime: rounds of growRoadmap() -> prepareSearch() ->
         /// findRawPaths() -> filtering, each merging its classes into the
@@ -127,7 +128,7 @@ namespace ctopprm
         double resolveUvdResolution() const;
         static constexpr double maxSamplesAcrossSpace = 1e6;
         /// The first pass's distinct paths from \p raw (a roadmap path when none finishes in time).
-        std::vector<ompl::geometric::PathGeometric> firstClasses(std::vector<ompl::geometric::PathGeometric> raw,
+        std::vector<ompl::geometric::PathGeometric> firstClasses(const RawPaths &raw,
                                                                  std::optional<ompl::geometric::PathGeometric> fallback,
                                                                  double uvdResolution,
                                                                  const ompl::base::PlannerTerminationCondition &ptc);

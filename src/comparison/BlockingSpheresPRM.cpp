@@ -3,6 +3,7 @@
 #include <ctopprm/PlannerDataProperties.h>
 
 #include "comparison/BlockingSpheres.h"
+#include "pipeline/PathMoves.h"
 #include "pipeline/PlannerDataExport.h"
 #include "pipeline/Roadmap.h"
 
@@ -34,7 +35,7 @@ namespace ctopprm
         return run_->build(context.sampler, roadmapSettings(settings_), context.ptc, context.statistics);
     }
 
-    std::vector<ompl::geometric::PathGeometric> BlockingSpheresPRM::findRawPaths(const SolveContext &context)
+    RawPaths BlockingSpheresPRM::findRawPaths(const SolveContext &context)
     {
         const auto &roadmap = run_->roadmap;
         run_->blocked.assign(roadmap.vertexCount(), false);
@@ -42,13 +43,19 @@ namespace ctopprm
         const auto found = findBlockedPaths(
             roadmap, [&checker](const ompl::base::State *s) { return checker->clearance(s); }, settings_.maxPaths,
             run_->blocked, context.ptc);
+        const auto spliced = settings_.splice != 0 ? splicePaths(roadmap, found, run_->blocked, context.ptc)
+                                                   : std::vector<RoadmapPath>{};
         std::vector<ompl::geometric::PathGeometric> raw;
+        raw.reserve(found.size() + spliced.size());
+        auto add = [&](const RoadmapPath &p) {
+            auto path = toPath(roadmap, p);
+            appendMoved(raw, path);
+        };
         for (const auto &f : found)
-            raw.push_back(toPath(roadmap, f.path));
-        if (settings_.splice != 0)
-            for (const auto &p : splicePaths(roadmap, found, run_->blocked, context.ptc))
-                raw.push_back(toPath(roadmap, p));
-        return raw;
+            add(f.path);
+        for (const auto &p : spliced)
+            add(p);
+        return RawPaths(std::move(raw));
     }
 
     std::optional<ompl::geometric::PathGeometric> BlockingSpheresPRM::roadmapPath() const

@@ -28,7 +28,7 @@ namespace ctopprm
         return connected;
     }
 
-    std::vector<ompl::geometric::PathGeometric> VisibilityRoadmapPlanner::findRawPaths(const SolveContext &context)
+    RawPaths VisibilityRoadmapPlanner::findRawPaths(const SolveContext &context)
     {
         const auto search = graph_->toPathGraph();
         return assemblePaths(si_, search,

@@ -371,7 +371,7 @@ namespace ctopprm
         return result;
     }
 
-    std::vector<ompl::geometric::PathGeometric> filterPaths(std::vector<ompl::geometric::PathGeometric> paths,
+    std::vector<ompl::geometric::PathGeometric> filterPaths(const std::vector<ompl::geometric::PathGeometric> &paths,
                                                             const FilterSettings &settings,
                                                             const ompl::base::PlannerTerminationCondition &ptc,
                                                             PlannerStatistics &statistics,
@@ -389,7 +389,6 @@ namespace ctopprm
             return std::move(distinct);
         };
         const std::vector<ompl::geometric::PathGeometric> *input = &paths;
-        // The raw paths' states serve the later rounds' shortenings.
         StatePool pool(paths.empty() ? nullptr : paths.front().getSpaceInformation());
         for (unsigned int round = 1; round <= 2; ++round)
         {
@@ -408,9 +407,6 @@ namespace ctopprm
             const Reshortening again = round > 1 ? Reshortening{tightenEach, noLowerBound}
                                                  : Reshortening{cutCornersEach, cutCornersLowerBound};
             auto shortened = shorten(*input, settings.uvdResolution, ptc, pool);
-            if (round == 1)
-                for (auto &raw : paths)
-                    pool.give(raw);
             if (ptc)
                 return stoppedEarly();
             const double bound = round > 1 ? settings.kappaS : firstPruneSlack * settings.kappaS;

@@ -46,7 +46,7 @@ namespace ctopprm
     /// far (sorted, none longer than kappaS x the first), possibly none:
     /// interrupted in the second round, the first round's, told apart by its
     /// test only.
-    std::vector<ompl::geometric::PathGeometric> filterPaths(std::vector<ompl::geometric::PathGeometric> paths,
+    std::vector<ompl::geometric::PathGeometric> filterPaths(const std::vector<ompl::geometric::PathGeometric> &paths,
                                                             const FilterSettings &settings,
                                                             const ompl::base::PlannerTerminationCondition &ptc,
                                                             PlannerStatistics &statistics,

@@ -1,6 +1,5 @@
 #include "pipeline/PathGraph.h"
 
-#include "pipeline/PathMoves.h"
 #include "pipeline/PeriodicCheck.h"
 
 #include <algorithm>
@@ -198,47 +197,41 @@ namespace ctopprm
         return found;
     }
 
-    ompl::geometric::PathGeometric assemblePath(const ompl::base::SpaceInformationPtr &si, const PathGraph &graph,
-                                                const GraphPath &graphPath)
+    namespace
     {
-        ompl::geometric::PathGeometric result(si);
-        const auto &g = graph.graph;
-        std::vector<const ompl::geometric::PathGeometric *> pieces;
-        pieces.reserve(graphPath.vertices.size());
-        // Room for every state at once: appended one by one, the state list
-        // reallocated about log2(states) times (docs/benchmarks.md,
-        // "Room for a path's states").
-        std::size_t states = 1;
-        for (std::size_t i = 0; i + 1 < graphPath.vertices.size(); ++i)
+        /// The states of \p graphPath's edges' paths joined end to end, into \p states.
+        void joinEdgePaths(const PathGraph &graph, const GraphPath &graphPath,
+                           std::vector<const ompl::base::State *> &states)
         {
-            pieces.push_back(g[boost::edge(graphPath.vertices[i], graphPath.vertices[i + 1], g).first].path.get());
-            states += pieces.back()->getStateCount() - 1;
+            const auto &g = graph.graph;
+            states.clear();
+            for (std::size_t i = 0; i + 1 < graphPath.vertices.size(); ++i)
+            {
+                const std::size_t a = graphPath.vertices[i];
+                const std::size_t b = graphPath.vertices[i + 1];
+                // An edge's path runs from its lower vertex: read backwards when walked the other way.
+                const auto &piece = *g[boost::edge(a, b, g).first].path;
+                const unsigned int count = piece.getStateCount();
+                // The pieces meet at a vertex: keep one copy of it.
+                for (unsigned int s = states.empty() ? 0 : 1; s < count; ++s)
+                    states.push_back(piece.getState(a > b ? count - 1 - s : s));
+            }
         }
-        result.getStates().reserve(states);
-        for (std::size_t i = 0; i < pieces.size(); ++i)
-        {
-            const std::size_t a = graphPath.vertices[i];
-            const std::size_t b = graphPath.vertices[i + 1];
-            // An edge's path runs from its lower vertex; read backwards, not reversed in a copy.
-            const auto &piece = *pieces[i];
-            const unsigned int count = piece.getStateCount();
-            // The pieces meet at a vertex: keep one copy of it.
-            for (unsigned int s = result.getStateCount() == 0 ? 0 : 1; s < count; ++s)
-                result.append(piece.getState(a > b ? count - 1 - s : s));
-        }
-        return result;
-    }
+    } // namespace
 
-    std::vector<ompl::geometric::PathGeometric> assemblePaths(const ompl::base::SpaceInformationPtr &si,
-                                                              const PathGraph &graph,
-                                                              const std::vector<GraphPath> &graphPaths)
+    RawPaths assemblePaths(const ompl::base::SpaceInformationPtr &si, const PathGraph &graph,
+                           const std::vector<GraphPath> &graphPaths)
     {
-        std::vector<ompl::geometric::PathGeometric> result;
-        result.reserve(graphPaths.size());
+        std::vector<std::shared_ptr<const ompl::geometric::PathGeometric>> holders;
+        holders.reserve(boost::num_edges(graph.graph));
+        for (const auto e : boost::make_iterator_range(boost::edges(graph.graph)))
+            holders.push_back(graph.graph[e].path);
+        RawPaths result(std::move(holders), graphPaths.size());
+        std::vector<const ompl::base::State *> states;
         for (const auto &p : graphPaths)
         {
-            auto path = assemblePath(si, graph, p);
-            appendMoved(result, path);
+            joinEdgePaths(graph, p, states);
+            result.addView(si, states);
         }
         return result;
     }

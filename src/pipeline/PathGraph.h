@@ -1,5 +1,7 @@
 #pragma once
 
+#include <ctopprm/RawPaths.h>
+
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/geometric/PathGeometric.h>
@@ -78,12 +80,9 @@ namespace ctopprm
     std::vector<GraphPath> findGraphPaths(const PathGraph &graph, double maxLength, std::size_t maxPaths,
                                           Revisits revisits, const ompl::base::PlannerTerminationCondition &ptc);
 
-    /// The state-space path of \p graphPath: its edges' paths joined end to end.
-    ompl::geometric::PathGeometric assemblePath(const ompl::base::SpaceInformationPtr &si, const PathGraph &graph,
-                                                const GraphPath &graphPath);
-
-    /// assemblePath() of each of \p graphPaths, in their order.
-    std::vector<ompl::geometric::PathGeometric> assemblePaths(const ompl::base::SpaceInformationPtr &si,
-                                                              const PathGraph &graph,
-                                                              const std::vector<GraphPath> &graphPaths);
+    /// The state-space paths of \p graphPaths, in their order, each its
+    /// edges' paths joined end to end (one copy of each vertex between two):
+    /// views of the edges' states, which they keep alive.
+    RawPaths assemblePaths(const ompl::base::SpaceInformationPtr &si, const PathGraph &graph,
+                           const std::vector<GraphPath> &graphPaths);
 } // namespace ctopprm

@@ -147,11 +147,20 @@ TEST(PathGraph, AssemblesEdgePathsReversingThoseStoredBackwards)
     auto p12 = std::make_shared<ompl::geometric::PathGeometric>(test::polyline(si, {{5, 5}, {5, 1}}));
     boost::add_edge(0, 2, PathGraphEdge{p02, p02->length()}, g.graph);
     boost::add_edge(1, 2, PathGraphEdge{p12, p12->length()}, g.graph);
-    const auto path = assemblePath(si, g, GraphPath{{0, 2, 1}, 0.0});
+    const auto raw = assemblePaths(si, g, {GraphPath{{0, 2, 1}, 0.0}, GraphPath{{1, 2, 0}, 0.0}});
+    ASSERT_EQ(raw.size(), 2u);
+    const auto &path = raw.paths()[0];
     ASSERT_EQ(path.getStateCount(), 4u);
     EXPECT_EQ(test::xy(path.getState(0)), std::make_pair(1.0, 1.0));
+    EXPECT_EQ(test::xy(path.getState(1)), std::make_pair(3.0, 0.5));
     EXPECT_EQ(test::xy(path.getState(2)), std::make_pair(5.0, 1.0));
     EXPECT_EQ(test::xy(path.getState(3)), std::make_pair(5.0, 5.0));
+    // Views: the edges' own states, not copies.
+    EXPECT_EQ(path.getState(1), p02->getState(1));
+    const auto &back = raw.paths()[1];
+    ASSERT_EQ(back.getStateCount(), 4u);
+    EXPECT_EQ(test::xy(back.getState(0)), std::make_pair(5.0, 5.0));
+    EXPECT_EQ(test::xy(back.getState(3)), std::make_pair(1.0, 1.0));
 }
 
 TEST(PathGraph, RefusesAGraphWithoutItsStartAndGoal)

@@ -51,7 +51,7 @@ namespace ctopprm
         virtual bool growGraph(VisibilityGraph &graph, const SolveContext &context) = 0;
 
         bool buildRoadmap(const SolveContext &context) override;
-        std::vector<ompl::geometric::PathGeometric> findRawPaths(const SolveContext &context) override;
+        RawPaths findRawPaths(const SolveContext &context) override;
         void releaseRun() override;
 
     private:
