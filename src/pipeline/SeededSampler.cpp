@@ -122,6 +122,28 @@ namespace ctopprm
         return si_->satisfiesBounds(out);
     }
 
+    namespace
+    {
+        /// u^(1/n), the radius of a uniform point of the n-ball for a uniform
+        /// u; the planes and the building ask it of every informed sample, and
+        /// a square or a cube root costs a fraction of a pow (1.2 % of a poles
+        /// solve's instructions).
+        double unitBallRadius(double u, std::size_t n)
+        {
+            switch (n)
+            {
+            case 1:
+                return u;
+            case 2:
+                return std::sqrt(u);
+            case 3:
+                return std::cbrt(u);
+            default:
+                return std::pow(u, 1.0 / static_cast<double>(n));
+            }
+        }
+    } // namespace
+
     void SeededSampler::sampleEllipsoid(double *out)
     {
         // A uniform point s of the unit ball (a normal direction, a radius
@@ -139,7 +161,7 @@ namespace ctopprm
                 norm2 += x * x;
             }
         }
-        const double scale = std::pow(rng_.uniform01(), 1.0 / static_cast<double>(n)) / std::sqrt(norm2);
+        const double scale = unitBallRadius(rng_.uniform01(), n) / std::sqrt(norm2);
         double along = 0.0;
         for (std::size_t i = 0; i < n; ++i)
         {
