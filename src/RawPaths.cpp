@@ -7,8 +7,7 @@ namespace ctopprm
 {
     RawPaths::RawPaths(std::vector<ompl::geometric::PathGeometric> owned) : paths_(std::move(owned)) {}
 
-    RawPaths::RawPaths(std::vector<std::shared_ptr<const ompl::geometric::PathGeometric>> holders,
-                       std::size_t count)
+    RawPaths::RawPaths(std::vector<std::shared_ptr<const ompl::geometric::PathGeometric>> holders, std::size_t count)
         : holders_(std::move(holders)), views_(true), room_(count)
     {
         paths_.reserve(count);
@@ -30,10 +29,7 @@ namespace ctopprm
     }
 
     RawPaths::RawPaths(RawPaths &&other) noexcept
-        : paths_(std::move(other.paths_))
-        , holders_(std::move(other.holders_))
-        , views_(other.views_)
-        , room_(other.room_)
+        : paths_(std::move(other.paths_)), holders_(std::move(other.holders_)), views_(other.views_), room_(other.room_)
     {
         other.paths_.clear();
         other.views_ = false;

@@ -22,7 +22,7 @@ namespace ctopprm
         const auto found = paths_.find(vertices);
         if (found != paths_.end())
             return found->second;
-        return shortenAndKeep(vertices, toPath(roadmap_, vertices), ptc);
+        return shortenAndKeep(vertices, RoadmapPathView(roadmap_, vertices).path(), ptc);
     }
 
     std::shared_ptr<const ompl::geometric::PathGeometric>
@@ -73,8 +73,10 @@ namespace ctopprm
         // deformable as they are: no shortening needed (a third of the
         // clustering's motion checks on the windows maps; docs/benchmarks.md,
         // "Connections deformable before shortening").
-        const auto rawFirst = toPath(roadmap_, key.first);
-        const auto rawSecond = toPath(roadmap_, key.second);
+        const RoadmapPathView viewFirst(roadmap_, key.first);
+        const RoadmapPathView viewSecond(roadmap_, key.second);
+        const auto &rawFirst = viewFirst.path();
+        const auto &rawSecond = viewSecond.path();
         const auto freeAsTheyAre = uvdEqualFractionsFree(rawFirst, rawSecond, uvdResolution_, ptc, pool_);
         statistics_.add(Statistic::uvdChecks, 1);
         if (freeAsTheyAre == true && !ptc)

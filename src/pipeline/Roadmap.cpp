@@ -203,6 +203,15 @@ namespace ctopprm
         return toPath(roadmap, path.vertices);
     }
 
+    RoadmapPathView::RoadmapPathView(const Roadmap &roadmap, const std::vector<Vertex> &vertices)
+        : path_(roadmap.spaceInformation())
+    {
+        auto &states = path_.getStates();
+        states.reserve(vertices.size());
+        for (Vertex v : vertices)
+            states.push_back(const_cast<ompl::base::State *>(roadmap.state(v)));
+    }
+
     std::optional<RoadmapPath> buildConnectedRoadmap(Roadmap &roadmap, SeededSampler &sampler,
                                                      const RoadmapSettings &settings,
                                                      const ompl::base::PlannerTerminationCondition &ptc)

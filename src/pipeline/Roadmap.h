@@ -90,6 +90,24 @@ namespace ctopprm
     /// The states of \p path as an OMPL path.
     ompl::geometric::PathGeometric toPath(const Roadmap &roadmap, const RoadmapPath &path);
 
+    /// The path through roadmap vertices, read-only, made of the roadmap's
+    /// own states (none copied: the clustering reads thousands of such paths
+    /// a solve only to shorten or test them); valid while the roadmap lives.
+    class RoadmapPathView
+    {
+    public:
+        RoadmapPathView(const Roadmap &roadmap, const std::vector<Vertex> &vertices);
+        /// Empties the state list, so that the path frees none of the roadmap's.
+        ~RoadmapPathView() { path_.getStates().clear(); }
+        RoadmapPathView(const RoadmapPathView &) = delete;
+        RoadmapPathView &operator=(const RoadmapPathView &) = delete;
+
+        const ompl::geometric::PathGeometric &path() const { return path_; }
+
+    private:
+        ompl::geometric::PathGeometric path_;
+    };
+
     /// What the roadmap stage needs of the planner's settings, filled by name.
     struct RoadmapSettings
     {

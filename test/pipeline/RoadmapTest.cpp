@@ -182,3 +182,21 @@ TEST(Roadmap, SamplesTheBridgeTestsDoNotFindAreUniform)
     // The slot is 0.8 of the 80.8 free area: 0.5 samples expected there.
     EXPECT_LE(inSlot, 3u);
 }
+
+TEST(Roadmap, PathViewReadsTheRoadmapsOwnStatesAndLeavesThemToIt)
+{
+    const auto si = world();
+    const auto ends = query(si);
+    Roadmap roadmap(si, ends.getState(0), ends.getState(1));
+    {
+        const RoadmapPathView view(roadmap, {roadmap.start(), roadmap.goal(), roadmap.start()});
+        ASSERT_EQ(view.path().getStateCount(), 3u);
+        EXPECT_EQ(view.path().getState(0), roadmap.state(roadmap.start()));
+        EXPECT_EQ(view.path().getState(1), roadmap.state(roadmap.goal()));
+        EXPECT_DOUBLE_EQ(view.path().length(), 2 * 4.4);
+        const auto copy = toPath(roadmap, {roadmap.start(), roadmap.goal()});
+        EXPECT_NE(copy.getState(0), roadmap.state(roadmap.start()));
+    }
+    // The view is gone; the roadmap's states are still its own.
+    EXPECT_EQ(test::xy(roadmap.state(roadmap.goal())), std::make_pair(4.7, 2.0));
+}
