@@ -15,12 +15,14 @@ namespace ctopprm
 {
     namespace
     {
-        double shortestLength(const std::vector<ompl::geometric::PathGeometric> &paths)
+        /// Each path's length, once: a length is a pass over the path's states.
+        std::vector<double> lengthsOf(const std::vector<ompl::geometric::PathGeometric> &paths)
         {
-            double shortest = paths.front().length();
+            std::vector<double> lengths;
+            lengths.reserve(paths.size());
             for (const auto &p : paths)
-                shortest = std::min(shortest, p.length());
-            return shortest;
+                lengths.push_back(p.length());
+            return lengths;
         }
 
         /// A shortening of every path of a list, in its order; fewer paths when ptc fired.
@@ -65,12 +67,13 @@ namespace ctopprm
         {
             if (paths.empty())
                 return;
-            const double bound = kappaS * shortestLength(paths);
+            const auto lengths = lengthsOf(paths);
+            const double bound = kappaS * *std::min_element(lengths.begin(), lengths.end());
             // The slack covers the rounding of the two ways a length is summed.
             const double hopeless = bound * (1.0 + 1e-9);
             std::vector<std::size_t> beyond;
             for (std::size_t i = 0; i < paths.size(); ++i)
-                if (paths[i].length() > bound && again.lowerBound(paths[i], uvdResolution) <= hopeless)
+                if (lengths[i] > bound && again.lowerBound(paths[i], uvdResolution) <= hopeless)
                     beyond.push_back(i);
             std::vector<ompl::geometric::PathGeometric> beyondPaths;
             beyondPaths.reserve(beyond.size());
@@ -317,11 +320,12 @@ namespace ctopprm
     {
         if (paths.empty())
             return;
-        const double shortest = shortestLength(paths);
+        const auto lengths = lengthsOf(paths);
+        const double shortest = *std::min_element(lengths.begin(), lengths.end());
         std::size_t kept = 0;
-        for (auto &p : paths)
-            if (p.length() <= kappaS * shortest)
-                swapStates(paths[kept++], p);
+        for (std::size_t i = 0; i < paths.size(); ++i)
+            if (lengths[i] <= kappaS * shortest)
+                swapStates(paths[kept++], paths[i]);
         paths.erase(paths.begin() + static_cast<std::ptrdiff_t>(kept), paths.end());
     }
 
