@@ -17,9 +17,11 @@ namespace ctopprm
                            const std::vector<const ompl::base::State *> &states)
     {
         if (!views_)
-            throw std::logic_error("RawPaths::addView: these raw paths own their states");
+            throw std::invalid_argument(
+                "RawPaths::addView: these raw paths own their states; a view needs raw paths made with holders");
         if (paths_.size() == room_)
-            throw std::logic_error("RawPaths::addView: room was made for " + std::to_string(room_) + " views");
+            throw std::invalid_argument("RawPaths::addView: view " + std::to_string(room_ + 1) +
+                                        " beyond the room made for " + std::to_string(room_));
         paths_.emplace_back(si);
         // Released, never freed, by releaseViews().
         auto &viewed = paths_.back().getStates();

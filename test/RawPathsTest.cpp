@@ -40,11 +40,11 @@ TEST(RawPaths, RefusesViewsBeyondTheRoomMadeOrAmongPathsOfTheirOwn)
     auto edge = std::make_shared<ompl::geometric::PathGeometric>(test::polyline(si, {{1, 1}, {5, 1}}));
     RawPaths views({edge}, 1);
     views.addView(si, {edge->getState(0), edge->getState(1)});
-    EXPECT_THROW(views.addView(si, {edge->getState(0)}), std::logic_error);
+    EXPECT_THROW(views.addView(si, {edge->getState(0)}), std::invalid_argument);
     std::vector<ompl::geometric::PathGeometric> owned;
     owned.push_back(test::polyline(si, {{1, 1}, {5, 5}}));
     RawPaths own(std::move(owned));
-    EXPECT_THROW(own.addView(si, {edge->getState(0)}), std::logic_error);
+    EXPECT_THROW(own.addView(si, {edge->getState(0)}), std::invalid_argument);
     ASSERT_EQ(own.size(), 1u);
     EXPECT_EQ(test::xy(own.paths()[0].getState(1)), std::make_pair(5.0, 5.0));
 }

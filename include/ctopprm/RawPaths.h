@@ -34,7 +34,7 @@ namespace ctopprm
         ~RawPaths();
 
         /// Adds a path of \p si through \p states, each a state of a holder's
-        /// path, not copied; std::logic_error for paths that own their
+        /// path, not copied; std::invalid_argument for paths that own their
         /// states or beyond the room made.
         void addView(const ompl::base::SpaceInformationPtr &si, const std::vector<const ompl::base::State *> &states);
 
