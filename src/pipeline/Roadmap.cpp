@@ -119,10 +119,21 @@ namespace ctopprm
         explicit Neighbours(const Roadmap &roadmap) : index(roadmap) {}
 
         NeighbourIndex index;
-        /// The neighbours each joined vertex tried. Vertices join in index
-        /// order, so the motion v-n with n < v was checked exactly when v
-        /// is in tried[n]: k entries a vertex instead of a tree node a motion.
-        std::vector<std::vector<Vertex>> tried;
+        /// The neighbours each joined vertex tried, vertex v's at
+        /// tried[triedStart[v] .. triedStart[v + 1]). Vertices join in index
+        /// order, so the motion v-n with n < v was checked exactly when v is
+        /// among n's: k entries a vertex instead of a tree node a motion, in
+        /// one array (a list a vertex was an allocation and a free each).
+        std::vector<Vertex> tried;
+        std::vector<std::size_t> triedStart{0};
+        std::vector<Vertex> near; ///< the vertex joining's k nearest
+
+        bool triedBefore(Vertex n, Vertex v) const
+        {
+            const auto first = tried.begin() + static_cast<std::ptrdiff_t>(triedStart[n]);
+            const auto last = tried.begin() + static_cast<std::ptrdiff_t>(triedStart[n + 1]);
+            return std::find(first, last, v) != last;
+        }
     };
 
     RoadmapBuilder::RoadmapBuilder(Roadmap &roadmap, SeededSampler &sampler, const RoadmapSettings &settings)
@@ -146,8 +157,9 @@ namespace ctopprm
         // waiting (15 ms at 500,000 vertices).
         roadmap_.reserve(count, static_cast<std::size_t>(count) * settings_.neighbours);
         neighbours_->index.reserve(count);
-        auto &tried = neighbours_->tried;
-        reserveMore(tried, count);
+        auto &neighbours = *neighbours_;
+        reserveMore(neighbours.tried, static_cast<std::size_t>(count) * (settings_.neighbours + 1));
+        reserveMore(neighbours.triedStart, count);
         // Uniform samples first, then the bridges, then uniform ones for the
         // bridges the tests did not find.
         const auto &bridges = settings_.bridges;
@@ -174,17 +186,18 @@ namespace ctopprm
         for (; joined_ < roadmap_.vertexCount() && !ptc; ++joined_)
         {
             const Vertex v = joined_;
-            tried.emplace_back();
-            auto &near = tried[v];
-            neighbours_->index.nearestK(v, settings_.neighbours + 1, near);
+            auto &near = neighbours.near;
+            neighbours.index.nearestK(v, settings_.neighbours + 1, near);
             near.erase(std::remove(near.begin(), near.end(), v), near.end());
             for (Vertex n : near)
             {
-                if (n < v && std::find(tried[n].begin(), tried[n].end(), v) != tried[n].end())
+                if (n < v && neighbours.triedBefore(n, v))
                     continue;
                 if (countedCheckMotion(*si, roadmap_.state(v), roadmap_.state(n)))
                     roadmap_.addEdge(v, n);
             }
+            neighbours.tried.insert(neighbours.tried.end(), near.begin(), near.end());
+            neighbours.triedStart.push_back(neighbours.tried.size());
         }
         return static_cast<unsigned int>(roadmap_.vertexCount() - first);
     }
