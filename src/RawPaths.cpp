@@ -8,7 +8,7 @@ namespace ctopprm
     RawPaths::RawPaths(std::vector<ompl::geometric::PathGeometric> owned) : paths_(std::move(owned)) {}
 
     RawPaths::RawPaths(std::vector<std::shared_ptr<const ompl::geometric::PathGeometric>> holders, std::size_t count)
-        : holders_(std::move(holders)), views_(true), room_(count)
+        : holders_(std::move(holders)), views_(true)
     {
         paths_.reserve(count);
     }
@@ -19,9 +19,10 @@ namespace ctopprm
         if (!views_)
             throw std::invalid_argument(
                 "RawPaths::addView: these raw paths own their states; a view needs raw paths made with holders");
-        if (paths_.size() == room_)
-            throw std::invalid_argument("RawPaths::addView: view " + std::to_string(room_ + 1) +
-                                        " beyond the room made for " + std::to_string(room_));
+        // Growing, the vector would copy its paths and so free the views' states.
+        if (paths_.size() == paths_.capacity())
+            throw std::invalid_argument("RawPaths::addView: view " + std::to_string(paths_.size() + 1) +
+                                        " beyond the room made for " + std::to_string(paths_.capacity()));
         paths_.emplace_back(si);
         // Released, never freed, by releaseViews().
         auto &viewed = paths_.back().getStates();
@@ -31,11 +32,10 @@ namespace ctopprm
     }
 
     RawPaths::RawPaths(RawPaths &&other) noexcept
-        : paths_(std::move(other.paths_)), holders_(std::move(other.holders_)), views_(other.views_), room_(other.room_)
+        : paths_(std::move(other.paths_)), holders_(std::move(other.holders_)), views_(other.views_)
     {
         other.paths_.clear();
         other.views_ = false;
-        other.room_ = 0;
     }
 
     RawPaths &RawPaths::operator=(RawPaths &&other) noexcept
@@ -46,10 +46,8 @@ namespace ctopprm
         paths_ = std::move(other.paths_);
         holders_ = std::move(other.holders_);
         views_ = other.views_;
-        room_ = other.room_;
         other.paths_.clear();
         other.views_ = false;
-        other.room_ = 0;
         return *this;
     }
 
@@ -66,6 +64,5 @@ namespace ctopprm
         paths_.clear();
         holders_.clear();
         views_ = false;
-        room_ = 0;
     }
 } // namespace ctopprm

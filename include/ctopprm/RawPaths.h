@@ -48,10 +48,9 @@ namespace ctopprm
 
         std::vector<ompl::geometric::PathGeometric> paths_;
         std::vector<std::shared_ptr<const ompl::geometric::PathGeometric>> holders_;
+        /// Views never outgrow paths_'s capacity: growing, the vector would copy
+        /// its paths (OMPL 1.5's PathGeometric has no move constructor) and so
+        /// free the views' states.
         bool views_{false};
-        /// The views room was made for: the vector never grows, which would
-        /// copy its paths (OMPL 1.5's PathGeometric has no move constructor)
-        /// and so free the views' states.
-        std::size_t room_{0};
     };
 } // namespace ctopprm

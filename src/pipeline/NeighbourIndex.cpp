@@ -64,10 +64,7 @@ namespace ctopprm
             // One tree's answer is sorted already; several are merged, ties by index.
             if (full_.size() + (tail_ ? 1 : 0) > 1)
                 std::partial_sort(found_.begin(), found_.begin() + static_cast<std::ptrdiff_t>(count), found_.end());
-            // Room first: \p out is mostly a new vertex's empty list, and its
-            // growth was five allocations a vertex (1.4 % of a building solve).
             out.clear();
-            out.reserve(count);
             for (std::size_t i = 0; i < count; ++i)
                 out.push_back(found_[i].second);
         }
