@@ -46,8 +46,13 @@ namespace ctopprm
                         return r.free;
                 if (stop_.fired())
                     return std::nullopt;
-                a_.state(i, states_[0]);
-                b_.state(j, states_[1]);
+                // The walk's next chords share an end with the last one asked.
+                if (i != endA_)
+                    a_.state(i, states_[0]);
+                if (j != endB_)
+                    b_.state(j, states_[1]);
+                endA_ = i;
+                endB_ = j;
                 const auto answer = visible(states_[0], states_[1]);
                 if (answer)
                 {
@@ -67,6 +72,8 @@ namespace ctopprm
             {
                 if (stop_.fired())
                     return std::nullopt;
+                endA_ = noEnd;
+                endB_ = noEnd;
                 a_.state(i, states_[0]);
                 a_.state(i + s, states_[1]);
                 b_.state(j + s, states_[2]);
@@ -141,6 +148,9 @@ namespace ctopprm
             std::array<Tested, 6> recent_{}; ///< the last off-diagonal answers, a ring
             std::size_t next_{0};
             double lastBlocked_{-1.0}; ///< the fraction of the last blocked chord's invalid point; -1 before any
+            static constexpr std::size_t noEnd = std::numeric_limits<std::size_t>::max();
+            std::size_t endA_{noEnd}; ///< the sample of a held in states_[0]
+            std::size_t endB_{noEnd}; ///< the sample of b held in states_[1]
         };
 
         /// The fewest chords of equal steps put to one hull (besides the
