@@ -11,11 +11,11 @@ namespace ctopprm::scene
         if (boxes.empty())
             return;
         nodes_.reserve(2 * boxes.size());
-        nodes_.push_back({boxes.front(), 0, 0});
+        nodes_.push_back({boxes.front(), 0, 0, 0});
         build(boxes, 0, 0, static_cast<std::uint32_t>(boxes.size()));
-        leafBoxes_.reserve(boxes.size());
+        nodeBoxes_.reserve(boxes.size());
         for (const auto i : order_)
-            leafBoxes_.push_back(boxes[i]);
+            nodeBoxes_.push_back(boxes[i]);
     }
 
     void AabbTree::build(const std::vector<AlignedBox> &boxes, std::uint32_t node, std::uint32_t begin,
@@ -32,22 +32,29 @@ namespace ctopprm::scene
             centres.min = centres.min.cwiseMin(b.center());
             centres.max = centres.max.cwiseMax(b.center());
         }
-        nodes_[node] = {all, begin, end - begin};
+        nodes_[node] = {all, begin, end - begin, 0};
         if (end - begin <= leafSize)
             return;
-        // Each split halves the range, so the depth stays far below the query's stack of 64.
         int axis = 0;
         centres.size().maxCoeff(&axis);
-        const std::uint32_t middle = begin + (end - begin) / 2;
+        const double half = 0.5 * all.size()[axis];
+        const auto split = static_cast<std::uint32_t>(
+            std::stable_partition(order_.begin() + begin, order_.begin() + end,
+                                  [&](std::uint32_t i) { return boxes[i].size()[axis] > half; }) -
+            order_.begin());
+        if (end - split <= leafSize)
+            return;
+        // Each split halves the rest, so the depth stays far below the query's stack of 64.
+        const std::uint32_t middle = split + (end - split) / 2;
         std::nth_element(
-            order_.begin() + begin, order_.begin() + middle, order_.begin() + end,
+            order_.begin() + split, order_.begin() + middle, order_.begin() + end,
             [&](std::uint32_t x, std::uint32_t y) { return boxes[x].center()[axis] < boxes[y].center()[axis]; });
         const auto left = static_cast<std::uint32_t>(nodes_.size());
-        nodes_.push_back({all, 0, 0});
-        nodes_.push_back({all, 0, 0});
-        nodes_[node].first = left;
-        nodes_[node].count = 0;
-        build(boxes, left, begin, middle);
+        nodes_.push_back({all, 0, 0, 0});
+        nodes_.push_back({all, 0, 0, 0});
+        nodes_[node].count = split - begin;
+        nodes_[node].children = left;
+        build(boxes, left, split, middle);
         build(boxes, left + 1, middle, end);
     }
 } // namespace ctopprm::scene

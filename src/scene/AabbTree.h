@@ -9,7 +9,10 @@ namespace ctopprm::scene
 {
     /// A static bounding-volume hierarchy over axis-aligned boxes: the broad
     /// phase of the analytic collision back end. Built once (median splits
-    /// along the widest axis of the centres), queried by box overlap.
+    /// along the widest axis of the centres), queried by box overlap. A box
+    /// longer along a node's split axis than half the node stays in that
+    /// node instead of a child: a floor or a long wall in a leaf would make
+    /// the leaf's bounds, and every node's above it, span the world.
     class AabbTree
     {
     public:
@@ -32,12 +35,13 @@ namespace ctopprm::scene
                 if (node.count > 0)
                 {
                     for (std::uint32_t i = node.first; i < node.first + node.count; ++i)
-                        if (leafBoxes_[i].overlaps(query) && !visit(order_[i]))
+                        if (nodeBoxes_[i].overlaps(query) && !visit(order_[i]))
                             return false;
-                    continue;
+                    if (node.children == 0)
+                        continue;
                 }
-                stack[top++] = node.first;
-                stack[top++] = node.first + 1;
+                stack[top++] = node.children;
+                stack[top++] = node.children + 1;
             }
             return true;
         }
@@ -45,9 +49,10 @@ namespace ctopprm::scene
     private:
         struct Node
         {
-            AlignedBox bounds;
-            std::uint32_t first; ///< a leaf's first index into order_, an inner node's left child
-            std::uint32_t count; ///< boxes in a leaf, 0 for an inner node
+            AlignedBox bounds;      ///< of the node's boxes and its children's
+            std::uint32_t first;    ///< the node's first box, an index into order_
+            std::uint32_t count;    ///< the node's own boxes, at least one in a leaf
+            std::uint32_t children; ///< the first of two adjacent children; 0 (the root) in a leaf
         };
 
         /// Fills node \p node with boxes order_[begin, end), splitting it into two adjacent children.
@@ -55,6 +60,6 @@ namespace ctopprm::scene
 
         std::vector<Node> nodes_;
         std::vector<std::uint32_t> order_;
-        std::vector<AlignedBox> leafBoxes_; ///< boxes[order_[i]] at i: a leaf's boxes side by side
+        std::vector<AlignedBox> nodeBoxes_; ///< boxes[order_[i]] at i: a node's boxes side by side
     };
 } // namespace ctopprm::scene

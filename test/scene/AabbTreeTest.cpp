@@ -34,30 +34,56 @@ namespace
         boxes.push_back({V(0, 9.8, 0), V(20, 10.2, 5)});
         return boxes;
     }
+
+    /// Asks the tree over \p boxes \p queries random boxes of up to \p reach
+    /// across and expects the boxes a brute-force search finds, each once.
+    void expectBruteForceAnswers(const std::vector<AlignedBox> &boxes, ompl::RNG &rng, int queries, const V &reach)
+    {
+        const AabbTree tree(boxes);
+        for (int q = 0; q < queries; ++q)
+        {
+            const V a(rng.uniformReal(-1, 21), rng.uniformReal(-1, 21), rng.uniformReal(-1, 6));
+            const V b = a + V(rng.uniformReal(-reach.x(), reach.x()), rng.uniformReal(-reach.y(), reach.y()),
+                              rng.uniformReal(-reach.z(), reach.z()));
+            const AlignedBox query{a.cwiseMin(b), a.cwiseMax(b)};
+            std::vector<std::uint32_t> seen;
+            EXPECT_TRUE(tree.visitOverlapping(query, [&](std::uint32_t i) {
+                seen.push_back(i);
+                return true;
+            }));
+            std::vector<std::uint32_t> expected;
+            for (std::uint32_t i = 0; i < boxes.size(); ++i)
+                if (shareAPoint(query, boxes[i]))
+                    expected.push_back(i);
+            std::sort(seen.begin(), seen.end());
+            ASSERT_EQ(seen, expected) << "query " << q;
+        }
+    }
 } // namespace
 
 TEST(AabbTree, VisitsEachOverlappingBoxOnceLikeABruteForceSearch)
 {
     ompl::RNG rng(11);
-    const auto boxes = randomBoxes(rng, 90);
-    const AabbTree tree(boxes);
-    for (int q = 0; q < 5000; ++q)
+    expectBruteForceAnswers(randomBoxes(rng, 90), rng, 5000, V(4, 4, 1));
+}
+
+TEST(AabbTree, FindsLongBoxesOfEverySizeAmongSmallOnes)
+{
+    // Floors, walls and poles of every length along every axis, nested so
+    // that some are long in each node they pass through.
+    ompl::RNG rng(5);
+    auto boxes = randomBoxes(rng, 200);
+    for (int i = 0; i < 300; ++i)
     {
-        const V a(rng.uniformReal(-1, 21), rng.uniformReal(-1, 21), rng.uniformReal(-1, 6));
-        const V b = a + V(rng.uniformReal(-4, 4), rng.uniformReal(-4, 4), rng.uniformReal(-1, 1));
-        const AlignedBox query{a.cwiseMin(b), a.cwiseMax(b)};
-        std::vector<std::uint32_t> seen;
-        EXPECT_TRUE(tree.visitOverlapping(query, [&](std::uint32_t i) {
-            seen.push_back(i);
-            return true;
-        }));
-        std::vector<std::uint32_t> expected;
-        for (std::uint32_t i = 0; i < boxes.size(); ++i)
-            if (shareAPoint(query, boxes[i]))
-                expected.push_back(i);
-        std::sort(seen.begin(), seen.end());
-        ASSERT_EQ(seen, expected) << "query " << q;
+        const int axis = i % 3;
+        const double length = 20.0 / static_cast<double>(1 + i / 3);
+        V min(rng.uniformReal(0, 20), rng.uniformReal(0, 20), rng.uniformReal(0, 5));
+        V max = min + V::Constant(0.1);
+        min[axis] = rng.uniformReal(-1, 1);
+        max[axis] = min[axis] + length;
+        boxes.push_back({min, max});
     }
+    expectBruteForceAnswers(boxes, rng, 3000, V(3, 3, 1));
 }
 
 TEST(AabbTree, CountsTouchingBoxesAsOverlapping)
