@@ -112,10 +112,15 @@ namespace ctopprm
 
             GraphPath path(std::size_t at) const
             {
-                GraphPath result{{}, nodes_[at].length};
+                // Counted first, then filled from its end: the search finds
+                // hundreds of paths a solve, and a list grown vertex by vertex
+                // is reallocated several times each.
+                std::size_t count = 0;
                 for (std::size_t n = at; n != none; n = nodes_[n].parent)
-                    result.vertices.push_back(nodes_[n].vertex);
-                std::reverse(result.vertices.begin(), result.vertices.end());
+                    ++count;
+                GraphPath result{std::vector<std::size_t>(count), nodes_[at].length};
+                for (std::size_t n = at; n != none; n = nodes_[n].parent)
+                    result.vertices[--count] = nodes_[n].vertex;
                 return result;
             }
 
