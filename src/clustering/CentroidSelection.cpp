@@ -1,6 +1,7 @@
 #include "clustering/CentroidSelection.h"
 
 #include "clustering/ConnectionPaths.h"
+#include "pipeline/StateDistance.h"
 
 #include <algorithm>
 #include <limits>
@@ -96,9 +97,9 @@ namespace ctopprm
         const auto cycleDeformable = [&](const ClusterCycle &c) {
             return paths.deformable(clustering, c, ptc).value_or(true);
         };
-        const auto &si = *roadmap.spaceInformation();
+        const StateDistance distance(*roadmap.spaceInformation());
         const VertexDistance vertexDistance = [&](Vertex x, Vertex y) {
-            return si.distance(roadmap.state(x), roadmap.state(y));
+            return distance(roadmap.state(x), roadmap.state(y));
         };
         const BridgeDistance bridgeDistance = [&](const ClusterBridge &x, const ClusterBridge &y) {
             return vertexDistance(x.u, y.u) + vertexDistance(x.v, y.v);

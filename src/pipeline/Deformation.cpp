@@ -4,6 +4,7 @@
 
 #include "pipeline/PathSampling.h"
 #include "pipeline/PeriodicCheck.h"
+#include "pipeline/StateDistance.h"
 #include "pipeline/StatePool.h"
 
 #include <algorithm>
@@ -34,6 +35,7 @@ namespace ctopprm
                 , held_{PooledState(pool), PooledState(pool), PooledState(pool), PooledState(pool)}
                 , states_{held_[0].get(), held_[1].get(), held_[2].get(), held_[3].get()}
                 , hulls_(hullValidatorOf(*a.spaceInformation()))
+                , distance_(*a.spaceInformation())
             {}
             Chords(const Chords &) = delete;
             Chords &operator=(const Chords &) = delete;
@@ -89,7 +91,7 @@ namespace ctopprm
             std::optional<bool> visible(const ompl::base::State *p, const ompl::base::State *q)
             {
                 const auto &si = *a_.spaceInformation();
-                const double length = si.distance(p, q);
+                const double length = distance_(p, q);
                 if (length <= uvdResolution_)
                     return true;
                 if (countedCheckMotion(si, p, q))
@@ -139,6 +141,7 @@ namespace ctopprm
             const std::array<PooledState, 4> held_;
             const std::array<ompl::base::State *, 4> states_;
             const HullValidator *hulls_; ///< the motion validator's hulls; null when it has none
+            const StateDistance distance_;
             struct Tested
             {
                 std::size_t i{std::numeric_limits<std::size_t>::max()};

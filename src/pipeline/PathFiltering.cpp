@@ -4,6 +4,7 @@
 #include "pipeline/PathMoves.h"
 #include "pipeline/PathSampling.h"
 #include "pipeline/PathShortening.h"
+#include "pipeline/StateDistance.h"
 #include "pipeline/StatePool.h"
 
 #include <algorithm>
@@ -140,14 +141,14 @@ namespace ctopprm
         }
 
         /// The sum of the distances between two profiles' states at equal fractions.
-        double profileDistance(const ompl::geometric::PathGeometric &a, const ompl::geometric::PathGeometric &b)
+        double profileDistance(const ompl::geometric::PathGeometric &a, const ompl::geometric::PathGeometric &b,
+                               const StateDistance &distance)
         {
             if (a.getStateCount() != b.getStateCount())
                 return std::numeric_limits<double>::infinity();
-            const auto &si = a.getSpaceInformation();
             double sum = 0.0;
             for (unsigned int k = 0; k < a.getStateCount(); ++k)
-                sum += si->distance(a.getState(k), b.getState(k));
+                sum += distance(a.getState(k), b.getState(k));
             return sum;
         }
 
@@ -258,6 +259,7 @@ namespace ctopprm
             // candidates' profiles).
             std::optional<ompl::geometric::PathGeometric> profile;
             std::optional<StatePool> checkStates; ///< the UVD checks' scratch states
+            std::optional<StateDistance> distance;
             std::vector<std::pair<double, std::size_t>> nearest;
             for (const auto index : order)
             {
@@ -273,12 +275,13 @@ namespace ctopprm
                     {
                         profile.emplace(candidate.path.getSpaceInformation());
                         checkStates.emplace(candidate.path.getSpaceInformation());
+                        distance.emplace(*candidate.path.getSpaceInformation());
                     }
                     writeProfile(candidate.path, *profile);
                     nearest.clear();
                     for (std::size_t k = 0; k < kept.size(); ++k)
                         if (!(candidate.earlier && candidates[kept[k]].earlier))
-                            nearest.emplace_back(profileDistance(*profile, keptProfiles[k]), k);
+                            nearest.emplace_back(profileDistance(*profile, keptProfiles[k], *distance), k);
                     std::sort(nearest.begin(), nearest.end());
                     for (std::size_t tried = 0; tried < nearest.size(); ++tried)
                     {

@@ -1,5 +1,7 @@
 #include "pipeline/PathSampling.h"
 
+#include "pipeline/StateDistance.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -29,10 +31,10 @@ namespace ctopprm
     ArcLengthSamples::ArcLengthSamples(const ompl::geometric::PathGeometric &path, std::size_t count)
         : path_(path), cumulative_(path.getStateCount(), 0.0), count_(count)
     {
-        const auto &si = path.getSpaceInformation();
+        const StateDistance distance(*path.getSpaceInformation());
         for (std::size_t i = 1; i < cumulative_.size(); ++i)
-            cumulative_[i] = cumulative_[i - 1] + si->distance(path.getState(static_cast<unsigned int>(i - 1)),
-                                                               path.getState(static_cast<unsigned int>(i)));
+            cumulative_[i] = cumulative_[i - 1] + distance(path.getState(static_cast<unsigned int>(i - 1)),
+                                                           path.getState(static_cast<unsigned int>(i)));
     }
 
     void ArcLengthSamples::state(std::size_t k, ompl::base::State *out) const
@@ -99,15 +101,14 @@ namespace ctopprm
 
     DensePoints::DensePoints(const ompl::geometric::PathGeometric &path, double spacing) : path_(path)
     {
-        const auto &si = path.getSpaceInformation();
         if (path.getStateCount() == 0)
             return;
+        const StateDistance distance(*path.getSpaceInformation());
         first_.reserve(path.getStateCount());
         first_.push_back(0);
         for (unsigned int i = 0; i + 1 < path.getStateCount(); ++i)
         {
-            const double pieces =
-                std::max(1.0, std::ceil(si->distance(path.getState(i), path.getState(i + 1)) / spacing));
+            const double pieces = std::max(1.0, std::ceil(distance(path.getState(i), path.getState(i + 1)) / spacing));
             first_.push_back(first_.back() + static_cast<std::size_t>(pieces));
         }
     }

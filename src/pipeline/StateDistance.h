@@ -1,0 +1,51 @@
+#pragma once
+
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+
+#include <cmath>
+#include <typeinfo>
+
+namespace ctopprm
+{
+    /// si.distance(a, b), to the bit, with OMPL's R^n space (the class
+    /// RealVectorStateSpace itself, not a subclass that may measure otherwise)
+    /// summed here as OMPL sums it: the filtering and the UVD check ask
+    /// millions of distances a second, and the virtual call with its loop
+    /// was a twentieth of a poles solve. Any other space is asked.
+    class StateDistance
+    {
+    public:
+        explicit StateDistance(const ompl::base::SpaceInformation &si)
+            : si_(si)
+            , dimension_(
+                  typeid(*si.getStateSpace()) == typeid(ompl::base::RealVectorStateSpace) ? si.getStateDimension() : 0)
+        {}
+
+        double operator()(const ompl::base::State *a, const ompl::base::State *b) const
+        {
+            if (dimension_ == 0)
+                return si_.distance(a, b);
+            const double *x = a->as<ompl::base::RealVectorStateSpace::StateType>()->values;
+            const double *y = b->as<ompl::base::RealVectorStateSpace::StateType>()->values;
+            // The planes and the building unrolled, in OMPL's order of the sum.
+            const double d0 = x[0] - y[0];
+            double sum = d0 * d0;
+            if (dimension_ == 2)
+            {
+                const double d1 = x[1] - y[1];
+                return std::sqrt(sum + d1 * d1);
+            }
+            for (unsigned int i = 1; i < dimension_; ++i)
+            {
+                const double d = x[i] - y[i];
+                sum += d * d;
+            }
+            return std::sqrt(sum);
+        }
+
+    private:
+        const ompl::base::SpaceInformation &si_;
+        unsigned int dimension_; ///< of the R^n space; 0 for any other
+    };
+} // namespace ctopprm
