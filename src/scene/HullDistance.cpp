@@ -1,5 +1,6 @@
 #include "scene/HullDistance.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -194,6 +195,44 @@ namespace ctopprm::scene
             }
             return false;
         }
+
+        /// Whether the hull of the shadows of \p points on the plane z = 0
+        /// is farther than \p bound from \p centre.
+        bool shadowFarther(const Vector *points, std::size_t count, const Eigen::Vector2d &centre, double bound)
+        {
+            std::array<Eigen::Vector2d, maxHullPoints> q;
+            q.fill(Eigen::Vector2d::Zero());
+            for (std::size_t i = 0; i < count; ++i)
+                q[i] = points[i].head<2>() - centre;
+            double nearest = q[0].squaredNorm();
+            for (std::size_t i = 0; i < count; ++i)
+                for (std::size_t j = i + 1; j < count; ++j)
+                {
+                    const Eigen::Vector2d edge = q[j] - q[i];
+                    const double length = edge.squaredNorm();
+                    const double t = length > 0.0 ? std::clamp(-q[i].dot(edge) / length, 0.0, 1.0) : 0.0;
+                    nearest = std::min(nearest, (q[i] + t * edge).squaredNorm());
+                }
+            // A NaN fails here and is never shown farther.
+            if (!(nearest > bound * bound))
+                return false;
+            // Far from every segment, the centre may still lie inside: in one
+            // of the triangles of three shadows (closed).
+            auto cross = [](const Eigen::Vector2d &u, const Eigen::Vector2d &v) {
+                return u.x() * v.y() - u.y() * v.x();
+            };
+            for (std::size_t i = 0; i < count; ++i)
+                for (std::size_t j = i + 1; j < count; ++j)
+                    for (std::size_t k = j + 1; k < count; ++k)
+                    {
+                        const double a = cross(q[i], q[j]);
+                        const double b = cross(q[j], q[k]);
+                        const double c = cross(q[k], q[i]);
+                        if ((a >= 0.0 && b >= 0.0 && c >= 0.0) || (a <= 0.0 && b <= 0.0 && c <= 0.0))
+                            return false;
+                    }
+            return true;
+        }
     } // namespace
 
     bool hullFarther(const Eigen::Vector3d *points, std::size_t count, const Box &shape, double radius)
@@ -210,6 +249,15 @@ namespace ctopprm::scene
 
     bool hullFarther(const Eigen::Vector3d *points, std::size_t count, const Cylinder &shape, double radius)
     {
+        // Within the cylinder's height (a planar robot beside a pole always
+        // is) every point of the hull is nearest the axis at its own height,
+        // so the distance is the plane's: from the axis to the hull of the
+        // points' shadows, the nearest of the segments between them unless
+        // the axis is inside. Exact where GJK took two to three steps (a
+        // twentieth of a poles solve).
+        if (std::all_of(points, points + count,
+                        [&](const Vector &p) { return p.z() >= shape.zMin && p.z() <= shape.zMax; }))
+            return shadowFarther(points, count, shape.center, radius + shape.radius + certificateSlack);
         // The capsule of the cylinder's axis and radius holds the cylinder,
         // and is the axis with the radii added: two polytopes, for which GJK
         // settles in a few steps (a round support needs many). Beside the

@@ -41,6 +41,21 @@ TEST(HullDistance, SpheresAndTheSidesOfCylindersAtTheirDistance)
     EXPECT_FALSE(hullFarther(planar.data(), 3, pole, 1.51));
 }
 
+TEST(HullDistance, AHullRoundAPoleIsNotClearOfIt)
+{
+    // Within the pole's height, its axis inside the triangle's shadow and
+    // more than 2 from each of its edges.
+    const Cylinder pole{{0, 0}, 0.1, 0.0, 3.0};
+    const std::array<V, 3> around{V(5, 0, 1), V(-3, 5, 1.2), V(-3, -5, 0.8)};
+    EXPECT_FALSE(hullFarther(around.data(), 3, pole, 0.1));
+    const std::array<V, 4> tetrahedron{V(5, 0, 1), V(-3, 5, 1.2), V(-3, -5, 0.8), V(4, 4, 2)};
+    EXPECT_FALSE(hullFarther(tetrahedron.data(), 4, pole, 0.1));
+    // Beside it, 2.9 from its side: shown at that distance.
+    const std::array<V, 3> beside{V(3, -1, 1), V(3, 1, 2), V(5, 0, 0.5)};
+    EXPECT_TRUE(hullFarther(beside.data(), 3, pole, 2.89));
+    EXPECT_FALSE(hullFarther(beside.data(), 3, pole, 2.91));
+}
+
 TEST(HullDistance, EveryPointOfACertifiedHullIsClear)
 {
     // Random hulls round random shapes: no certified hull has a point
