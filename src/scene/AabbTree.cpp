@@ -38,10 +38,14 @@ namespace ctopprm::scene
         int axis = 0;
         centres.size().maxCoeff(&axis);
         const double half = 0.5 * all.size()[axis];
-        const auto split = static_cast<std::uint32_t>(
+        auto split = static_cast<std::uint32_t>(
             std::stable_partition(order_.begin() + begin, order_.begin() + end,
                                   [&](std::uint32_t i) { return boxes[i].size()[axis] > half; }) -
             order_.begin());
+        // Where most boxes are long (parallel walls staggered along the
+        // axis), all are split at the median, or one node would list them all.
+        if (2 * (split - begin) > end - begin)
+            split = begin;
         if (end - split <= leafSize)
             return;
         // Each split halves the rest, so the depth stays far below the query's stack of 64.

@@ -11,8 +11,9 @@ namespace ctopprm::scene
     /// phase of the analytic collision back end. Built once (median splits
     /// along the widest axis of the centres), queried by box overlap. A box
     /// longer along a node's split axis than half the node stays in that
-    /// node instead of a child: a floor or a long wall in a leaf would make
-    /// the leaf's bounds, and every node's above it, span the world.
+    /// node instead of a child, unless most of the node's boxes are: a floor
+    /// or a long wall in a leaf would make the leaf's bounds, and every
+    /// node's above it, span the world.
     class AabbTree
     {
     public:
