@@ -238,11 +238,17 @@ namespace ctopprm::scene
     bool hullFarther(const Eigen::Vector3d *points, std::size_t count, const Box &shape, double radius)
     {
         const Vector half = 0.5 * shape.size;
+        auto corner = [&](const Vector &local) {
+            return Vector(local.x() < 0.0 ? -half.x() : half.x(), local.y() < 0.0 ? -half.y() : half.y(),
+                          local.z() < 0.0 ? -half.z() : half.z());
+        };
+        // Walls and floors are mostly unrotated: the same corners without
+        // the two products by the identity.
+        if (shape.rotation == Eigen::Matrix3d::Identity())
+            return farther(
+                points, count, [&](const Vector &d) { return Vector(shape.center + corner(d)); }, shape.center, radius);
         auto support = [&](const Vector &d) {
-            const Vector local = shape.rotation.transpose() * d;
-            const Vector corner(local.x() < 0.0 ? -half.x() : half.x(), local.y() < 0.0 ? -half.y() : half.y(),
-                                local.z() < 0.0 ? -half.z() : half.z());
-            return Vector(shape.center + shape.rotation * corner);
+            return Vector(shape.center + shape.rotation * corner(shape.rotation.transpose() * d));
         };
         return farther(points, count, support, shape.center, radius);
     }
