@@ -1,6 +1,7 @@
 #include "pipeline/NeighbourIndex.h"
 
 #include "pipeline/Capacity.h"
+#include "pipeline/StateDistance.h"
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
@@ -9,7 +10,6 @@
 #include <algorithm>
 #include <stdexcept>
 #include <string>
-#include <typeinfo>
 #include <utility>
 
 namespace ctopprm
@@ -128,7 +128,7 @@ namespace ctopprm
     NeighbourIndex::NeighbourIndex(const Roadmap &roadmap) : roadmap_(roadmap)
     {
         const auto &space = *roadmap.spaceInformation()->getStateSpace();
-        if (typeid(space) == typeid(ompl::base::RealVectorStateSpace))
+        if (isPlainRealVectorSpace(space))
         {
             const unsigned int dimension = space.getDimension();
             if (dimension == 2)

@@ -8,6 +8,14 @@
 
 namespace ctopprm
 {
+    /// Whether \p space is OMPL's R^n space itself, whose states are plain
+    /// coordinates and whose distance is Euclidean (a subclass may measure
+    /// otherwise).
+    inline bool isPlainRealVectorSpace(const ompl::base::StateSpace &space)
+    {
+        return typeid(space) == typeid(ompl::base::RealVectorStateSpace);
+    }
+
     /// si.distance(a, b), to the bit, with OMPL's R^n space (the class
     /// RealVectorStateSpace itself, not a subclass that may measure otherwise)
     /// summed here as OMPL sums it: the filtering and the UVD check ask
@@ -17,9 +25,7 @@ namespace ctopprm
     {
     public:
         explicit StateDistance(const ompl::base::SpaceInformation &si)
-            : si_(si)
-            , dimension_(
-                  typeid(*si.getStateSpace()) == typeid(ompl::base::RealVectorStateSpace) ? si.getStateDimension() : 0)
+            : si_(si), dimension_(isPlainRealVectorSpace(*si.getStateSpace()) ? si.getStateDimension() : 0)
         {}
 
         double operator()(const ompl::base::State *a, const ompl::base::State *b) const
