@@ -154,10 +154,14 @@ namespace ctopprm::scene
         constexpr int maxIterations = 32;
 
         /// GJK on hull(points) - shape, where \p support(d) is the shape's
-        /// point farthest along d and \p inside one of its points.
-        template <typename Support>
-        bool farther(const Vector *points, std::size_t count, const Support &support, const Vector &inside,
-                     double radius)
+        /// point farthest along d and \p near(x) a point of the shape near x.
+        ///
+        /// It starts from the hull's centroid less the shape's point near it:
+        /// the building's hull certificates took 16 % fewer simplex steps than
+        /// from the first point less the box's centre, which is far from the
+        /// hull beside a long wall (docs/benchmarks.md, "Session 20").
+        template <typename Support, typename Near>
+        bool farther(const Vector *points, std::size_t count, const Support &support, const Near &near, double radius)
         {
             const double bound = radius + certificateSlack;
             // The hull's point farthest along -d.
@@ -173,7 +177,11 @@ namespace ctopprm::scene
                 return points[best];
             };
             Simplex simplex;
-            Vector v = points[0] - inside;
+            Vector centroid = points[0];
+            for (std::size_t i = 1; i < count; ++i)
+                centroid += points[i];
+            centroid /= static_cast<double>(count);
+            Vector v = centroid - near(centroid);
             for (int iteration = 0; iteration < maxIterations; ++iteration)
             {
                 // v is a point of the difference: the distance is at most |v|.
@@ -244,13 +252,18 @@ namespace ctopprm::scene
         };
         // Walls and floors are mostly unrotated: the same corners without
         // the two products by the identity.
+        auto clamped = [&](const Vector &local) { return Vector(local.cwiseMax(-half).cwiseMin(half)); };
         if (shape.rotation == Eigen::Matrix3d::Identity())
             return farther(
-                points, count, [&](const Vector &d) { return Vector(shape.center + corner(d)); }, shape.center, radius);
+                points, count, [&](const Vector &d) { return Vector(shape.center + corner(d)); },
+                [&](const Vector &x) { return Vector(shape.center + clamped(x - shape.center)); }, radius);
         auto support = [&](const Vector &d) {
             return Vector(shape.center + shape.rotation * corner(shape.rotation.transpose() * d));
         };
-        return farther(points, count, support, shape.center, radius);
+        auto near = [&](const Vector &x) {
+            return Vector(shape.center + shape.rotation * clamped(shape.rotation.transpose() * (x - shape.center)));
+        };
+        return farther(points, count, support, near, radius);
     }
 
     bool hullFarther(const Eigen::Vector3d *points, std::size_t count, const Cylinder &shape, double radius)
@@ -271,13 +284,17 @@ namespace ctopprm::scene
         const Vector bottom(shape.center.x(), shape.center.y(), shape.zMin);
         const Vector top(shape.center.x(), shape.center.y(), shape.zMax);
         auto support = [&](const Vector &d) { return d.z() < 0.0 ? bottom : top; };
-        return farther(points, count, support, bottom, radius + shape.radius);
+        auto near = [&](const Vector &x) {
+            return Vector(bottom.x(), bottom.y(), std::min(std::max(x.z(), shape.zMin), shape.zMax));
+        };
+        return farther(points, count, support, near, radius + shape.radius);
     }
 
     bool hullFarther(const Eigen::Vector3d *points, std::size_t count, const Sphere &shape, double radius)
     {
         // A sphere is its centre with the radii added.
         return farther(
-            points, count, [&](const Vector &) { return shape.center; }, shape.center, radius + shape.radius);
+            points, count, [&](const Vector &) { return shape.center; }, [&](const Vector &) { return shape.center; },
+            radius + shape.radius);
     }
 } // namespace ctopprm::scene
