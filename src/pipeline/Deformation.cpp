@@ -285,7 +285,29 @@ namespace ctopprm
                             j += run;
                             continue;
                         }
+                        // A refused run is halved while its first part is
+                        // shown free, as the pull halves a refused fan: the
+                        // hull of part of a run lies in the run's.
+                        std::size_t reach = 0;
+                        std::size_t refused = run;
+                        while (refused - reach >= 2 * minHullRun)
+                        {
+                            const std::size_t middle = reach + (refused - reach) / 2;
+                            const auto part = chords.diagonalFree(i + reach, j + reach, middle - reach);
+                            if (!part)
+                                return std::nullopt;
+                            if (*part)
+                                reach = middle;
+                            else
+                                refused = middle;
+                        }
                         hullsFrom = i + run;
+                        if (reach > 0)
+                        {
+                            i += reach;
+                            j += reach;
+                            continue;
+                        }
                     }
                 }
                 const std::pair<std::size_t, std::size_t> advanceA{i + 1, j};

@@ -242,3 +242,26 @@ TEST(Deformation, CertifiedHullsGiveTheAnswersOfChordByChordWithFewerMotionCheck
     EXPECT_GT(hulls, 0u);
     EXPECT_LT(certifiedMotions, plainMotions / 2);
 }
+
+TEST(Deformation, TheWalkCertifiesTheFreePartOfARefusedRunByHalvingIt)
+{
+    // Two parallel paths with a small box between them near their ends: the
+    // hull of all their chords is refused, the walk is stuck at the box, and
+    // the chords before it are shown free by a few hulls of halved runs.
+    const std::vector<test::Rect> obstacles{{8, 1.8, 8.5, 2.2}};
+    const auto plain = planarWorld(10, 4, obstacles, 0.001);
+    const auto certified = planarWorld(10, 4, obstacles, 0.001);
+    certified->setMotionValidator(std::make_shared<test::RectangleHullValidator>(certified, obstacles));
+    const std::vector<std::pair<double, double>> low{{0.5, 1}, {9.5, 1}};
+    const std::vector<std::pair<double, double>> high{{0.5, 3}, {9.5, 3}};
+    const auto before = threadCheckCounts();
+    ASSERT_EQ(uvdDeformable(polyline(plain, low), polyline(plain, high), 0.05, never), false);
+    const auto middle = threadCheckCounts();
+    StatePool pool(certified);
+    EXPECT_EQ(uvdDeformable(polyline(certified, low), polyline(certified, high), 0.05, never, pool), false);
+    const auto after = threadCheckCounts();
+    // Chord by chord, the walk asks some 150 chords before the box.
+    ASSERT_GT(middle.motions - before.motions, 150u);
+    EXPECT_LT(after.motions - middle.motions, 30u);
+    EXPECT_LT(after.hulls - middle.hulls, 15u);
+}
