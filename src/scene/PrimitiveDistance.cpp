@@ -23,8 +23,21 @@ namespace ctopprm::scene
         // In the box's frame the squared distance is sum_i max(0, |q_i(t)| - h_i)^2
         // with q(t) = q0 + t d: each term switches piece where q_i(t) = +-h_i.
         const Eigen::Vector3d q0 = box.rotation.transpose() * (a - box.center);
-        const Eigen::Vector3d d = box.rotation.transpose() * (b - a);
         const Eigen::Vector3d h = 0.5 * box.size;
+        // A point (a state's check) has one piece, its constant term: the
+        // sum below, in its order, so the same distance to the bit.
+        if (a == b)
+        {
+            double squared = 0.0;
+            for (int i = 0; i < 3; ++i)
+                if (!(q0[i] <= h[i] && q0[i] >= -h[i]))
+                {
+                    const double alpha = q0[i] - (q0[i] > h[i] ? h[i] : -h[i]);
+                    squared += alpha * alpha;
+                }
+            return std::sqrt(std::max(0.0, squared));
+        }
+        const Eigen::Vector3d d = box.rotation.transpose() * (b - a);
         std::array<double, 8> cuts{};
         std::size_t n = 0;
         cuts[n++] = 0.0;

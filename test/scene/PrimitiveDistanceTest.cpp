@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 
 #include <cmath>
+#include <random>
 
 using namespace ctopprm::scene;
 using V = Eigen::Vector3d;
@@ -28,6 +29,26 @@ TEST(PrimitiveDistance, SegmentToRotatedBoxInTheBoxFrame)
     const Box turned{{0, 0, 0}, {2, 2, 2}, Eigen::AngleAxisd(M_PI / 4, V::UnitZ()).toRotationMatrix()};
     EXPECT_NEAR(segmentDistance(V(3, -1, 0), V(3, 1, 0), turned), 3.0 - std::sqrt(2.0), 1e-12);
     EXPECT_NEAR(segmentDistance(V(1.5, 0, 0), V(1.5, 0, 0), turned), 1.5 - std::sqrt(2.0), 1e-12);
+}
+
+TEST(PrimitiveDistance, APointIsAsFarFromABoxAsFromItsNearestPointOfIt)
+{
+    // A state's check asks the distance of a point: in the box's frame, the
+    // distance to the point clamped into the box; 0 inside it.
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> coordinate(-4.0, 4.0);
+    const Box boxes[] = {
+        {{0.5, -0.2, 0.1}, {2.0, 1.0, 0.5}},
+        {{0.5, -0.2, 0.1}, {2.0, 1.0, 0.5}, Eigen::AngleAxisd(0.9, V(1, -2, 0.5).normalized()).toRotationMatrix()}};
+    for (const auto &box : boxes)
+        for (int trial = 0; trial < 500; ++trial)
+        {
+            const V p(coordinate(rng), coordinate(rng), coordinate(rng));
+            const V local = box.rotation.transpose() * (p - box.center);
+            const V half = 0.5 * box.size;
+            const double expected = (local - local.cwiseMax(-half).cwiseMin(half)).norm();
+            EXPECT_NEAR(segmentDistance(p, p, box), expected, 1e-12) << "trial " << trial;
+        }
 }
 
 TEST(PrimitiveDistance, SegmentToVerticalCylinderBesideAndAboveIt)
