@@ -15,7 +15,7 @@ namespace ctopprm
     enum class PathStage
     {
         raw,       ///< as the path search found them
-        shortened, ///< after a shortening pass of the filter
+        shortened, ///< after a shortening pass of the filter, exact copies of an earlier path dropped
         pruned,    ///< after dropping those longer than kappa_s x the shortest
         distinct   ///< after keeping one path per UVD class
     };

@@ -183,17 +183,19 @@ namespace ctopprm
             std::vector<unsigned char> b_;
         };
 
-        /// For each candidate, the first in \p order with the same states
-        /// (itself when none is). Such twins have the same length, so only
-        /// runs of one length in \p order are compared.
-        std::vector<std::size_t> firstTwins(const std::vector<Candidate> &candidates,
-                                            const std::vector<double> &lengths, const std::vector<std::size_t> &order)
+        /// For each of \p count paths (\p pathOf(i) the i-th), the first in
+        /// \p order with the same states (itself when none is). Such twins
+        /// have the same length, so only runs of one length in \p order are
+        /// compared.
+        template <typename PathOf>
+        std::vector<std::size_t> firstTwins(std::size_t count, const PathOf &pathOf, const std::vector<double> &lengths,
+                                            const std::vector<std::size_t> &order)
         {
-            std::vector<std::size_t> twin(candidates.size());
+            std::vector<std::size_t> twin(count);
             std::iota(twin.begin(), twin.end(), std::size_t{0});
-            if (candidates.empty())
+            if (count == 0)
                 return twin;
-            SameStates same(*candidates.front().path.getSpaceInformation()->getStateSpace());
+            SameStates same(*pathOf(0).getSpaceInformation()->getStateSpace());
             for (std::size_t run = 0; run < order.size();)
             {
                 std::size_t end = run + 1;
@@ -201,7 +203,7 @@ namespace ctopprm
                     ++end;
                 for (std::size_t i = run + 1; i < end; ++i)
                     for (std::size_t j = run; j < i; ++j)
-                        if (twin[order[j]] == order[j] && same(candidates[order[i]].path, candidates[order[j]].path))
+                        if (twin[order[j]] == order[j] && same(pathOf(order[i]), pathOf(order[j])))
                         {
                             twin[order[i]] = order[j];
                             break;
@@ -244,7 +246,8 @@ namespace ctopprm
             // and it is deformable into the class its first twin joined or
             // into the first twin itself, kept last (every chord between
             // twins has length 0; what was tested before it answered no).
-            const auto twin = firstTwins(candidates, lengths, order);
+            const auto twin = firstTwins(
+                candidates.size(), [&](std::size_t i) -> const auto & { return candidates[i].path; }, lengths, order);
             struct Outcome
             {
                 std::size_t keptAfter;             ///< the number of kept paths once decided
@@ -316,6 +319,31 @@ namespace ctopprm
                 outcome[index] = Outcome{kept.size(), same};
             }
             return kept;
+        }
+
+        /// Drops each path with the same states as an earlier one, its
+        /// states given to \p pool. A copy joins its twin's class or the twin
+        /// itself, whatever is kept (every chord between them has length 0),
+        /// and is pruned with it (one length): on the poles a third of the
+        /// first round's pulls end as a copy of an earlier one. Asked later,
+        /// among paths of one length, a copy could even be kept apart from
+        /// its twin's class by the nearest kept paths it was tried against.
+        void dropTwins(std::vector<ompl::geometric::PathGeometric> &paths, StatePool &pool)
+        {
+            const auto lengths = lengthsOf(paths);
+            std::vector<std::size_t> order(paths.size());
+            std::iota(order.begin(), order.end(), std::size_t{0});
+            std::stable_sort(order.begin(), order.end(),
+                             [&](std::size_t x, std::size_t y) { return lengths[x] < lengths[y]; });
+            const auto twin = firstTwins(
+                paths.size(), [&](std::size_t i) -> const auto & { return paths[i]; }, lengths, order);
+            std::size_t kept = 0;
+            for (std::size_t i = 0; i < paths.size(); ++i)
+                if (twin[i] == i)
+                    swapStates(paths[kept++], paths[i]);
+                else
+                    pool.give(paths[i]);
+            paths.erase(paths.begin() + static_cast<std::ptrdiff_t>(kept), paths.end());
         }
     } // namespace
 
@@ -416,6 +444,7 @@ namespace ctopprm
             auto shortened = shorten(*input, settings.uvdResolution, ptc, pool);
             if (ptc)
                 return stoppedEarly();
+            dropTwins(shortened, pool);
             const double bound = round > 1 ? settings.kappaS : firstPruneSlack * settings.kappaS;
             shortenTheLongAgain(shortened, bound, again, settings.uvdResolution, ptc, pool);
             observe(PathStage::shortened, round, shortened);

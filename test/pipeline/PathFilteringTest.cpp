@@ -139,6 +139,26 @@ TEST(PathFiltering, InASpaceWithoutASerializationEveryCopyIsAsked)
     EXPECT_EQ(checksKeeping({low, high, low, high}, {low, high}), 3.0);
 }
 
+TEST(PathFiltering, ExactCopiesAreDroppedOnceShortened)
+{
+    // Raw paths that shorten to one path (here copies) go on as one.
+    const auto si = world();
+    const auto low = lowShortPath(si);
+    const auto high = highPath(si);
+    std::vector<std::size_t> shortenedCounts;
+    const PathsObserver observer = [&](PathStage stage, unsigned int, const auto &paths) {
+        if (stage == PathStage::shortened)
+            shortenedCounts.push_back(paths.size());
+    };
+    PlannerStatistics statistics;
+    const auto kept = filterPaths({low, high, low, high}, filter(1.5, 0.05), never, statistics, observer);
+    EXPECT_EQ(shortenedCounts, (std::vector<std::size_t>{2, 2}));
+    ASSERT_EQ(kept.size(), 2u);
+    EXPECT_EQ(uvdDeformable(kept[0], kept[1], 0.05, never), false);
+    // high against low in each round.
+    EXPECT_EQ(statistics[Statistic::uvdChecks], 2.0);
+}
+
 TEST(PathFiltering, ReturnsDistinctSortedShortenedPathsWithinKappaS)
 {
     const auto si = world();
