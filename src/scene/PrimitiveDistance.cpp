@@ -25,8 +25,10 @@ namespace ctopprm::scene
         const Eigen::Vector3d q0 = box.rotation.transpose() * (a - box.center);
         const Eigen::Vector3d h = 0.5 * box.size;
         // A point (a state's check) has one piece, its constant term: the
-        // sum below, in its order, so the same distance to the bit.
-        if (a == b)
+        // sum below, in its order, so the same distance to the bit. A
+        // coordinate that is not finite takes the pieces, which find the
+        // point touching (fail closed).
+        if (a == b && std::isfinite(q0.x()) && std::isfinite(q0.y()) && std::isfinite(q0.z()))
         {
             double squared = 0.0;
             for (int i = 0; i < 3; ++i)
