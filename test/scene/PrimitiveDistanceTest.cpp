@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 using namespace ctopprm::scene;
@@ -49,6 +50,10 @@ TEST(PrimitiveDistance, APointIsAsFarFromABoxAsFromItsNearestPointOfIt)
             const double expected = (local - local.cwiseMax(-half).cwiseMin(half)).norm();
             EXPECT_NEAR(segmentDistance(p, p, box), expected, 1e-12) << "trial " << trial;
         }
+    // A point that is not finite is never far (a check fails closed).
+    const double infinity = std::numeric_limits<double>::infinity();
+    for (const auto &box : boxes)
+        EXPECT_EQ(segmentDistance(V(infinity, 0, 0), V(infinity, 0, 0), box), 0.0);
 }
 
 TEST(PrimitiveDistance, SegmentToVerticalCylinderBesideAndAboveIt)
