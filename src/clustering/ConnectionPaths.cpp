@@ -72,12 +72,14 @@ namespace ctopprm
         // Two roadmap paths whose chords at equal fractions are all free are
         // deformable as they are: no shortening needed (a third of the
         // clustering's motion checks on the windows maps; docs/benchmarks.md,
-        // "Connections deformable before shortening").
+        // "Connections deformable before shortening"). Four in five of them
+        // are on the building, so runs of chords go to hulls from the first
+        // (docs/benchmarks.md, "Session 20").
         const RoadmapPathView viewFirst(roadmap_, key.first);
         const RoadmapPathView viewSecond(roadmap_, key.second);
         const auto &rawFirst = viewFirst.path();
         const auto &rawSecond = viewSecond.path();
-        const auto freeAsTheyAre = uvdEqualFractionsFree(rawFirst, rawSecond, uvdResolution_, ptc, pool_);
+        const auto freeAsTheyAre = uvdEqualFractionsFree(rawFirst, rawSecond, uvdResolution_, ptc, pool_, Expect::free);
         statistics_.add(Statistic::uvdChecks, 1);
         if (freeAsTheyAre == true && !ptc)
         {

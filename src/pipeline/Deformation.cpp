@@ -167,12 +167,12 @@ namespace ctopprm
         constexpr std::size_t chordsBeforeHulls = 8;
 
         /// Whether every chord a[k]-b[k] (k < n) is free; nothing once ptc has
-        /// fired. Past the first chordsBeforeHulls, a chord on a run whose
-        /// ends stay on one segment of each path is left to one hull of the
-        /// run, tried when the first of its chords is asked (on the building
-        /// a pass that finds every chord free made 72 motion checks).
+        /// fired. Past the first \p beforeHulls, a chord on a run whose ends
+        /// stay on one segment of each path is left to one hull of the run,
+        /// tried when the first of its chords is asked (on the building a pass
+        /// that finds every chord free made 72 motion checks).
         std::optional<bool> equalFractionsFree(Chords &chords, const ArcLengthSamples &pa, const ArcLengthSamples &pb,
-                                               std::size_t n)
+                                               std::size_t n, std::size_t beforeHulls)
         {
             // The runs whose hulls were tried, and whether each was shown free;
             // no more are tried once it is full.
@@ -208,7 +208,7 @@ namespace ctopprm
             std::optional<bool> allFree = true;
             std::size_t asked = 0;
             forEachCoarseToFine(n, [&](std::size_t k) {
-                if (asked++ >= chordsBeforeHulls && chords.hasHulls())
+                if (asked++ >= beforeHulls && chords.hasHulls())
                 {
                     const auto shown = shownFree(k);
                     if (!shown)
@@ -227,7 +227,8 @@ namespace ctopprm
 
         std::optional<bool> deformable(const ompl::geometric::PathGeometric &pathA,
                                        const ompl::geometric::PathGeometric &pathB, double uvdResolution, bool walk,
-                                       const ompl::base::PlannerTerminationCondition &ptc, StatePool &pool)
+                                       const ompl::base::PlannerTerminationCondition &ptc, StatePool &pool,
+                                       Expect expect = Expect::blocked)
         {
             // Each path's arc lengths once: its length, the sample count and
             // the band read them (a path's length is a pass over its states).
@@ -244,7 +245,8 @@ namespace ctopprm
             pb.resize(n);
             Chords chords(pa, pb, uvdResolution, ptc, pool);
 
-            const std::optional<bool> allFree = equalFractionsFree(chords, pa, pb, n);
+            const std::optional<bool> allFree =
+                equalFractionsFree(chords, pa, pb, n, expect == Expect::free ? 0 : chordsBeforeHulls);
             if (allFree != false || !walk)
                 return allFree;
 
@@ -354,9 +356,10 @@ namespace ctopprm
 
     std::optional<bool> uvdEqualFractionsFree(const ompl::geometric::PathGeometric &a,
                                               const ompl::geometric::PathGeometric &b, double uvdResolution,
-                                              const ompl::base::PlannerTerminationCondition &ptc, StatePool &pool)
+                                              const ompl::base::PlannerTerminationCondition &ptc, StatePool &pool,
+                                              Expect expect)
     {
-        return deformable(a, b, uvdResolution, false, ptc, pool);
+        return deformable(a, b, uvdResolution, false, ptc, pool, expect);
     }
 
     std::optional<bool> uvdEqualFractionsFree(const ompl::geometric::PathGeometric &a,

@@ -55,10 +55,22 @@ namespace ctopprm
     std::optional<bool> uvdEqualFractionsFree(const ompl::geometric::PathGeometric &a,
                                               const ompl::geometric::PathGeometric &b, double uvdResolution,
                                               const ompl::base::PlannerTerminationCondition &ptc);
+    /// What a caller of uvdEqualFractionsFree() expects, which decides only
+    /// what the checks cost, never the answer. Between two classes a pass
+    /// mostly meets a blocked chord among its first few, so these are asked
+    /// one by one before runs of chords are put to hull certificates;
+    /// expecting every chord free, runs are put to hulls from the first.
+    enum class Expect
+    {
+        blocked,
+        free
+    };
+
     /// uvdEqualFractionsFree() with its scratch states from \p pool.
     std::optional<bool> uvdEqualFractionsFree(const ompl::geometric::PathGeometric &a,
                                               const ompl::geometric::PathGeometric &b, double uvdResolution,
-                                              const ompl::base::PlannerTerminationCondition &ptc, StatePool &pool);
+                                              const ompl::base::PlannerTerminationCondition &ptc, StatePool &pool,
+                                              Expect expect = Expect::blocked);
 
     /// Calls \p visit(k) for the fractions k = 0..n-1 in the order in which
     /// uvdDeformable() tests them: every 2^j-th index for decreasing j, each

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <tuple>
 
 using namespace ctopprm;
 using test::planarWorld;
@@ -264,4 +265,31 @@ TEST(Deformation, TheWalkCertifiesTheFreePartOfARefusedRunByHalvingIt)
     ASSERT_GT(middle.motions - before.motions, 150u);
     EXPECT_LT(after.motions - middle.motions, 30u);
     EXPECT_LT(after.hulls - middle.hulls, 15u);
+}
+
+TEST(Deformation, ExpectingEveryChordFreeChangesTheChecksNotTheAnswer)
+{
+    // Two parallel paths with nothing between them, and two with a box
+    // between them: expecting every chord free, the first pair's chords are
+    // shown by a hull without a motion check; the answers do not change.
+    const std::vector<test::Rect> obstacles{{8, 1.8, 8.5, 2.2}};
+    const auto si = planarWorld(10, 6, obstacles, 0.001);
+    si->setMotionValidator(std::make_shared<test::RectangleHullValidator>(si, obstacles));
+    const auto low = polyline(si, {{0.5, 1}, {9.5, 1}});
+    const auto high = polyline(si, {{0.5, 3}, {9.5, 3}});
+    const auto top = polyline(si, {{0.5, 4}, {9.5, 4}});
+    StatePool pool(si);
+    for (const auto &[a, b, free] : {std::make_tuple(&high, &top, true), std::make_tuple(&low, &high, false)})
+    {
+        const auto before = threadCheckCounts();
+        EXPECT_EQ(uvdEqualFractionsFree(*a, *b, 0.05, never, pool, Expect::blocked), free);
+        const auto middle = threadCheckCounts();
+        EXPECT_EQ(uvdEqualFractionsFree(*a, *b, 0.05, never, pool, Expect::free), free);
+        const auto after = threadCheckCounts();
+        if (free)
+        {
+            EXPECT_GT(middle.motions - before.motions, 0u);
+            EXPECT_EQ(after.motions - middle.motions, 0u);
+        }
+    }
 }
