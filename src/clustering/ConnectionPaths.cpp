@@ -72,9 +72,9 @@ namespace ctopprm
         // Two roadmap paths whose chords at equal fractions are all free are
         // deformable as they are: no shortening needed (a third of the
         // clustering's motion checks on the windows maps; docs/benchmarks.md,
-        // "Connections deformable before shortening"). Four in five of them
-        // are on the building, so runs of chords go to hulls from the first
-        // (docs/benchmarks.md, "Session 20").
+        // "Connections deformable before shortening"). On the building four
+        // in five of these tests find every chord free, so runs of chords go
+        // to hulls from the first (docs/benchmarks.md, "Session 20").
         const RoadmapPathView viewFirst(roadmap_, key.first);
         const RoadmapPathView viewSecond(roadmap_, key.second);
         const auto &rawFirst = viewFirst.path();
