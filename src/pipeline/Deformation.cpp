@@ -1,6 +1,7 @@
 #include "pipeline/Deformation.h"
 
 #include "pipeline/CheckCounts.h"
+#include "pipeline/Halving.h"
 
 #include "pipeline/PathSampling.h"
 #include "pipeline/PeriodicCheck.h"
@@ -288,21 +289,13 @@ namespace ctopprm
                             continue;
                         }
                         // A refused run is halved while its first part is
-                        // shown free, as the pull halves a refused fan: the
-                        // hull of part of a run lies in the run's.
-                        std::size_t reach = 0;
-                        std::size_t refused = run;
-                        while (refused - reach >= 2 * minHullRun)
-                        {
-                            const std::size_t middle = reach + (refused - reach) / 2;
-                            const auto part = chords.diagonalFree(i + reach, j + reach, middle - reach);
-                            if (!part)
-                                return std::nullopt;
-                            if (*part)
-                                reach = middle;
-                            else
-                                refused = middle;
-                        }
+                        // shown free, as the pull halves a refused fan.
+                        const auto shown = halveRefused(0, run, minHullRun, [&](std::size_t from, std::size_t to) {
+                            return chords.diagonalFree(i + from, j + from, to - from);
+                        });
+                        if (!shown)
+                            return std::nullopt;
+                        const std::size_t reach = *shown;
                         hullsFrom = i + run;
                         if (reach > 0)
                         {

@@ -26,6 +26,16 @@ namespace ctopprm
             return lengths;
         }
 
+        /// The indices of paths of \p lengths, shortest first (ties in their order).
+        std::vector<std::size_t> shortestFirst(const std::vector<double> &lengths)
+        {
+            std::vector<std::size_t> order(lengths.size());
+            std::iota(order.begin(), order.end(), std::size_t{0});
+            std::stable_sort(order.begin(), order.end(),
+                             [&](std::size_t x, std::size_t y) { return lengths[x] < lengths[y]; });
+            return order;
+        }
+
         /// A shortening of every path of a list, in its order; fewer paths when ptc fired.
         using Shortening = std::vector<ompl::geometric::PathGeometric> (*)(
             const std::vector<ompl::geometric::PathGeometric> &, double,
@@ -235,10 +245,7 @@ namespace ctopprm
             lengths.reserve(candidates.size());
             for (const auto &c : candidates)
                 lengths.push_back(c.path.length());
-            std::vector<std::size_t> order(candidates.size());
-            std::iota(order.begin(), order.end(), std::size_t{0});
-            std::stable_sort(order.begin(), order.end(),
-                             [&](std::size_t x, std::size_t y) { return lengths[x] < lengths[y]; });
+            const auto order = shortestFirst(lengths);
             // Many raw paths pull to the same path (on the poles 45 % of the
             // first round's candidates have an earlier twin, next to it in
             // the order): with no class kept since its first twin, a twin's
@@ -331,10 +338,7 @@ namespace ctopprm
         void dropTwins(std::vector<ompl::geometric::PathGeometric> &paths, StatePool &pool)
         {
             const auto lengths = lengthsOf(paths);
-            std::vector<std::size_t> order(paths.size());
-            std::iota(order.begin(), order.end(), std::size_t{0});
-            std::stable_sort(order.begin(), order.end(),
-                             [&](std::size_t x, std::size_t y) { return lengths[x] < lengths[y]; });
+            const auto order = shortestFirst(lengths);
             const auto twin = firstTwins(
                 paths.size(), [&](std::size_t i) -> const auto & { return paths[i]; }, lengths, order);
             std::size_t kept = 0;

@@ -1,6 +1,7 @@
 #include "pipeline/PathShortening.h"
 
 #include "pipeline/CheckCounts.h"
+#include "pipeline/Halving.h"
 #include "pipeline/PassSharing.h"
 #include "pipeline/PathSampling.h"
 #include "pipeline/PeriodicCheck.h"
@@ -168,15 +169,9 @@ namespace ctopprm
                             // costs less than the motions it stands for (the
                             // building 51.9 -> 47.2 ms); with the exact check
                             // it costs 1-3 % (docs/benchmarks.md, "Session 13").
-                            std::size_t refused = end;
-                            while (refused >= reach + 2 * minFanPoints)
-                            {
-                                const std::size_t middle = reach + (refused - reach) / 2;
-                                if (fanFree(reach, middle))
-                                    reach = middle;
-                                else
-                                    refused = middle;
-                            }
+                            reach = *halveRefused(reach, end, minFanPoints, [&](std::size_t from, std::size_t to) {
+                                return std::optional<bool>(fanFree(from, to));
+                            });
                             pointwiseTo = end;
                             continue;
                         }
