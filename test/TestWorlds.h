@@ -160,4 +160,50 @@ namespace ctopprm::test
     private:
         std::vector<Rect> rectangles_;
     };
+
+    /// RectangleHullValidator with an exact motion check: a segment is free
+    /// when both ends are within the bounds and it meets no rectangle
+    /// (clipped against each, Liang-Barsky). It says it checks motions
+    /// exactly only when \p declaresExact, so that a test can compare.
+    class ExactRectangleValidator : public RectangleHullValidator
+    {
+    public:
+        ExactRectangleValidator(const ompl::base::SpaceInformationPtr &si, std::vector<Rect> rectangles,
+                                bool declaresExact)
+            : RectangleHullValidator(si, rectangles), rectangles_(std::move(rectangles)), declaresExact_(declaresExact)
+        {}
+
+        bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const override
+        {
+            if (!si_->satisfiesBounds(s1) || !si_->satisfiesBounds(s2))
+                return false;
+            const auto [ax, ay] = xy(s1);
+            const auto [bx, by] = xy(s2);
+            for (const auto &r : rectangles_)
+            {
+                double low = 0.0;
+                double high = 1.0;
+                auto clip = [&](double from, double delta, double min, double max) {
+                    if (delta == 0.0)
+                        return from >= min && from <= max;
+                    double t0 = (min - from) / delta;
+                    double t1 = (max - from) / delta;
+                    if (t0 > t1)
+                        std::swap(t0, t1);
+                    low = std::max(low, t0);
+                    high = std::min(high, t1);
+                    return low <= high;
+                };
+                if (clip(ax, bx - ax, r.x0, r.x1) && clip(ay, by - ay, r.y0, r.y1))
+                    return false;
+            }
+            return true;
+        }
+
+        bool checksMotionsExactly() const override { return declaresExact_; }
+
+    private:
+        std::vector<Rect> rectangles_;
+        bool declaresExact_;
+    };
 } // namespace ctopprm::test

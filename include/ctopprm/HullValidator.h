@@ -34,5 +34,12 @@ namespace ctopprm
         /// validator may answer false whenever a certificate would cost more
         /// than it can say. Like checkMotion(), callable from several threads.
         virtual bool checkHull(const ompl::base::State *const *states, std::size_t count) const = 0;
+
+        /// True when checkMotion() tests the whole motion exactly (its swept
+        /// volume, up to rounding) rather than points along it: then every
+        /// piece of a motion it passes passes too, and the planner need not
+        /// ask it again. False, the default, is always safe: a discrete check
+        /// tests other points of a piece than of the whole.
+        virtual bool checksMotionsExactly() const { return false; }
     };
 } // namespace ctopprm

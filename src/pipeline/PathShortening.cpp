@@ -300,6 +300,7 @@ namespace ctopprm
             ompl::base::State *freeA = chordEnds[2].get();
             ompl::base::State *freeB = chordEnds[3].get();
             const HullValidator *hulls = hullValidatorOf(*si);
+            const bool piecesPass = hulls != nullptr && hulls->checksMotionsExactly();
             PeriodicCheck stop(ptc, 16);
             bool continued = false;
             for (std::size_t i = first; i + 1 < n && !stop.fired(); ++i)
@@ -362,9 +363,13 @@ namespace ctopprm
                         }
                     }
                 }
-                // The cut's own ends were never motion checks: a discrete
-                // validator checks other points of a piece of a checked motion.
-                if (cut > 0 && countedCheckMotion(*si, previous, freeA) && countedCheckMotion(*si, freeB, next))
+                // The motions to the cut's ends are pieces of the corner's two
+                // segments, motions that passed. A discrete validator checks
+                // other points of a piece, so it is asked; an exact one
+                // passes every piece (on the building these checks were a
+                // sixth of the filtering's and none failed).
+                if (cut > 0 &&
+                    (piecesPass || (countedCheckMotion(*si, previous, freeA) && countedCheckMotion(*si, freeB, next))))
                 {
                     pool.append(result, freeA);
                     pool.append(result, freeB);

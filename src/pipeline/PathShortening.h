@@ -49,14 +49,17 @@ namespace ctopprm
     /// segments moves from the corner (s = 0) towards its neighbours, its
     /// ends at most \p uvdResolution a step, until checkMotion rejects one
     /// or s reaches 1/2; the corner becomes the two ends of the last free
-    /// chord, if the motions
-    /// to them from its neighbours pass too (every motion of the result
-    /// passed si->checkMotion). The chords sweep the cut-off triangle, so the
-    /// result keeps the class; a corner against an obstacle costs one motion
-    /// check. Where the motion validator is a HullValidator, the chords past
-    /// the first free one are asked as one band (the hull of that chord and
-    /// the deepest), the same cut where it is certified. A vertex closer than \p uvdResolution to the last one kept is
-    /// dropped when the motion past it is free.
+    /// chord, if the motions to them from its neighbours pass too (pieces of
+    /// the corner's segments: with a HullValidator that checks motions
+    /// exactly they are not asked again). Every segment of \p path is to be
+    /// a motion that passed si->checkMotion, as every motion of the result
+    /// then is (or a piece of one). The chords sweep the cut-off triangle,
+    /// so the result keeps the class; a corner against an obstacle costs one
+    /// motion check. Where the motion validator is a HullValidator, the
+    /// chords past the first free one are asked as one band (the hull of
+    /// that chord and the deepest), the same cut where it is certified. A
+    /// vertex closer than \p uvdResolution to the last one kept is dropped
+    /// when the motion past it is free.
     ///
     /// Why: shortenPath() stops at a corner in free space when neither of its
     /// neighbours sees past it (a path that enters a tunnel at one edge,

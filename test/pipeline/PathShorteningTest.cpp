@@ -434,3 +434,32 @@ TEST(PathShortening, NoCutIsShorterThanItsLowerBound)
     // The bound is of use: most cuts come within a quarter of it.
     EXPECT_GT(tight, compared / 2);
 }
+
+TEST(PathShortening, AnExactCheckIsNotAskedAgainForThePiecesOfACutCorner)
+{
+    // The first corner wraps the box's corner (3, 1) and stays; the second,
+    // beside the box's right side, is cut. The motions to a cut's ends are
+    // pieces of the corner's segments.
+    const std::vector<test::Rect> box{{1, 1, 3, 3}};
+    const std::vector<std::pair<double, double>> corners{{0, 0.999}, {3.001, 0.999}, {3.001, 4}, {4.5, 4.8}};
+    auto cutWith = [&](bool declaresExact, std::uint64_t &motions) {
+        const auto si = test::planarWorld(5, 5, box, 0.001);
+        si->setMotionValidator(std::make_shared<test::ExactRectangleValidator>(si, box, declaresExact));
+        StatePool pool(si);
+        const auto path = test::polyline(si, corners);
+        EXPECT_TRUE(path.check());
+        const auto before = threadCheckCounts().motions;
+        auto cut = cutCorners(path, 0.1, never, pool);
+        motions = threadCheckCounts().motions - before;
+        EXPECT_TRUE(cut.check());
+        return cut;
+    };
+    std::uint64_t asked = 0;
+    std::uint64_t trusted = 0;
+    const auto askedCut = cutWith(false, asked);
+    const auto trustedCut = cutWith(true, trusted);
+    expectSamePaths(trustedCut, askedCut);
+    ASSERT_EQ(trustedCut.getStateCount(), 5u);
+    EXPECT_EQ(test::xy(trustedCut.getState(1)), std::make_pair(3.001, 0.999));
+    EXPECT_EQ(trusted + 2, asked);
+}

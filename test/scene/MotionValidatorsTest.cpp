@@ -86,6 +86,43 @@ TEST(MotionValidators, UninflatedDiscreteCheckAtTheResolutionSteps)
     EXPECT_NEAR(last.second * 9.0 + 0.5, 4.94, 0.011);
 }
 
+TEST(MotionValidators, OnlyTheSweptSphereSaysAPieceOfAMotionItPassesPassesToo)
+{
+    World w;
+    constexpr auto none = ResolutionMotionValidator::Inflation::None;
+    const ResolutionMotionValidator coarse(w.si, w.world, 0.05, w.position, 0.2, none);
+    const ResolutionMotionValidator inflated(w.si, w.world, 0.05, w.position, 0.2,
+                                             ResolutionMotionValidator::Inflation::Exact);
+    EXPECT_FALSE(coarse.checksMotionsExactly());
+    EXPECT_FALSE(inflated.checksMotionsExactly());
+    // Why: the coarse check passes x = 0.5 .. 9.5 (its steps miss the wall)
+    // but not the piece from x = 0.6, whose steps land on it at x = 5.0.
+    ASSERT_TRUE(coarse.checkMotion(w.a, w.b));
+    ob::ScopedState<> piece(w.si);
+    World::set(piece.get(), 0.6, 1.0);
+    EXPECT_FALSE(coarse.checkMotion(piece.get(), w.b));
+
+    const SweptSphereMotionValidator exact(w.si, w.world, 0.05, w.position);
+    EXPECT_TRUE(exact.checksMotionsExactly());
+    ompl::RNG rng(11);
+    ob::ScopedState<> a(w.si), b(w.si), p(w.si), q(w.si);
+    int passed = 0;
+    for (int i = 0; i < 5000; ++i)
+    {
+        World::set(a.get(), rng.uniformReal(0, 10), rng.uniformReal(0, 2));
+        World::set(b.get(), rng.uniformReal(0, 10), rng.uniformReal(0, 2));
+        if (!exact.checkMotion(a.get(), b.get()))
+            continue;
+        ++passed;
+        const double s = rng.uniform01();
+        const double t = rng.uniform01();
+        w.si->getStateSpace()->interpolate(a.get(), b.get(), std::min(s, t), p.get());
+        w.si->getStateSpace()->interpolate(a.get(), b.get(), std::max(s, t), q.get());
+        EXPECT_TRUE(exact.checkMotion(p.get(), q.get())) << "motion " << i;
+    }
+    EXPECT_GT(passed, 1000);
+}
+
 TEST(MotionValidators, RejectMotionsLeavingTheBounds)
 {
     World w;

@@ -31,6 +31,8 @@ namespace ctopprm::scene
         /// robot's centre over the hull of the states' positions (an affine
         /// image) clear of every obstacle: CollisionWorld::hullFree().
         bool checkHull(const ompl::base::State *const *states, std::size_t count) const override;
+        /// True: one capsule query covers the whole motion.
+        bool checksMotionsExactly() const override { return true; }
 
     private:
         bool free(const ompl::base::State *s1, const ompl::base::State *s2) const;
