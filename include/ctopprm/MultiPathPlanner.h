@@ -90,7 +90,9 @@ namespace ctopprm
         virtual bool buildRoadmap(const SolveContext &context) = 0;
         /// The stages between the roadmap and the search (CTopPRM's clustering); none by default.
         virtual void prepareSearch(const SolveContext &context);
-        /// The candidate paths, start to goal, before filtering.
+        /// The candidate paths, start to goal, before filtering; each motion
+        /// between two consecutive states one that passed si->checkMotion
+        /// (the filtering's shortenings trust an exact check with its pieces).
         virtual RawPaths findRawPaths(const SolveContext &context) = 0;
         /// The most passes of a solve, the first included. Beyond one, the
         /// solve plans anytime: rounds of growRoadmap() -> prepareSearch() ->

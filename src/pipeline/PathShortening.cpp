@@ -97,6 +97,7 @@ namespace ctopprm
             // path sweep a triangle: a validator that certifies it answers for
             // all of them at once (the same reach as point by point).
             const HullValidator *hulls = hullValidatorOf(*si);
+            const bool piecesPass = hulls != nullptr && hulls->checksMotionsExactly();
             const PooledState fanFirst(pool);
             const PooledState fanLast(pool);
             auto fanFree = [&](std::size_t first, std::size_t last) {
@@ -150,6 +151,12 @@ namespace ctopprm
                 }
                 std::size_t reach = std::max(anchor, knownFree);
                 knownFree = 0;
+                // The motions from the anchor to the points of its own
+                // segment are pieces of a motion that passed: an exact check
+                // passes them, unasked (a third of the fans on the poles and
+                // the building, each certified).
+                if (piecesPass)
+                    reach = std::max(reach, dense.vertexPoint(dense.vertexAt(anchor) + 1));
                 // Past a fan that was not certified, its points go one by one.
                 std::size_t pointwiseTo = 0;
                 while (reach + 1 < m && !stop.fired())

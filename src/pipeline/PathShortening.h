@@ -11,14 +11,19 @@ namespace ctopprm
 
     /// Every function here takes the states of its results and scratch
     /// states from \p pool (of the paths' space) and gives back the scratch.
+    /// Each expects every segment of a path it is given to be a motion that
+    /// passed si->checkMotion, as every motion of its results does (or a
+    /// piece of one): with a HullValidator that checks motions exactly, the
+    /// pieces of such a motion are not asked again.
 
     /// Shortens a path while keeping it in its class: a backward then a
     /// forward pass over the path densified at \p uvdResolution; each pass keeps
     /// an anchor and moves on while the straight motion from the anchor to the
     /// next point is free (si->checkMotion), and makes the last point it could
     /// reach the new anchor. Every motion from the anchor to the points it
-    /// passes was checked, so the original is swept onto the result through
-    /// free space. Every motion of the result passed si->checkMotion. The
+    /// passes was checked (or is a piece of the anchor's own segment, with an
+    /// exact check), so the original is swept onto the result through free
+    /// space. Every motion of the result passed si->checkMotion. The
     /// result is never longer than \p path. Where the motion validator is a
     /// HullValidator, the motions from the anchor to the points of one
     /// segment of the path are asked as one fan first; a certified fan
@@ -50,12 +55,9 @@ namespace ctopprm
     /// ends at most \p uvdResolution a step, until checkMotion rejects one
     /// or s reaches 1/2; the corner becomes the two ends of the last free
     /// chord, if the motions to them from its neighbours pass too (pieces of
-    /// the corner's segments: with a HullValidator that checks motions
-    /// exactly they are not asked again). Every segment of \p path is to be
-    /// a motion that passed si->checkMotion, as every motion of the result
-    /// then is (or a piece of one). The chords sweep the cut-off triangle,
-    /// so the result keeps the class; a corner against an obstacle costs one
-    /// motion check. Where the motion validator is a HullValidator, the
+    /// the corner's segments, not asked of an exact check). The chords sweep
+    /// the cut-off triangle, so the result keeps the class; a corner against
+    /// an obstacle costs one motion check. Where the motion validator is a HullValidator, the
     /// chords past the first free one are asked as one band (the hull of
     /// that chord and the deepest), the same cut where it is certified. A
     /// vertex closer than \p uvdResolution to the last one kept is dropped

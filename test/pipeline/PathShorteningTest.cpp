@@ -463,3 +463,31 @@ TEST(PathShortening, AnExactCheckIsNotAskedAgainForThePiecesOfACutCorner)
     EXPECT_EQ(test::xy(trustedCut.getState(1)), std::make_pair(3.001, 0.999));
     EXPECT_EQ(trusted + 2, asked);
 }
+
+TEST(PathShortening, AnExactCheckIsNotAskedForTheAnchorsOwnSegment)
+{
+    // From each anchor the pull's first fan lies on the anchor's own segment.
+    const std::vector<test::Rect> box{{1.5, 1.0, 3.5, 2.5}};
+    const std::vector<std::pair<double, double>> detour{{0.2, 2}, {0.5, 3.8}, {2.5, 3.8}, {4.5, 3.8}, {4.8, 2}};
+    auto shortenWith = [&](bool declaresExact, CheckCounts &checks) {
+        const auto si = test::planarWorld(5, 4, box, 0.0005);
+        si->setMotionValidator(std::make_shared<test::ExactRectangleValidator>(si, box, declaresExact));
+        StatePool pool(si);
+        const auto path = test::polyline(si, detour);
+        EXPECT_TRUE(path.check());
+        const auto before = threadCheckCounts();
+        auto shortened = shortenPath(path, 0.05, never, pool);
+        const auto after = threadCheckCounts();
+        checks = {after.states - before.states, after.motions - before.motions, after.hulls - before.hulls};
+        EXPECT_TRUE(shortened.check());
+        return shortened;
+    };
+    CheckCounts asked;
+    CheckCounts trusted;
+    const auto askedPath = shortenWith(false, asked);
+    const auto trustedPath = shortenWith(true, trusted);
+    expectSamePaths(trustedPath, askedPath);
+    EXPECT_LT(trustedPath.length(), 0.9 * test::polyline(test::planarWorld(5, 4, box), detour).length());
+    EXPECT_LE(trusted.motions, asked.motions);
+    EXPECT_LT(trusted.hulls, asked.hulls);
+}
