@@ -99,19 +99,24 @@ namespace ctopprm
             }
         }
 
-        /// The first filtering round tests in full (with the walk) this many
-        /// of the kept paths nearest a candidate, and only the chords of
-        /// equal fractions on the others.
+        /// The first filtering round tests a candidate (in full, with the
+        /// walk) against this many of the kept paths nearest it, and against
+        /// no others.
         ///
         /// The first round needs only to drop the copies of a class before
         /// the second tightens what is left and tests every pair in full: a
         /// walk between two classes runs until it is stuck, a hundred chords
-        /// on the building, where a blocked chord of equal fractions is met
-        /// after a few, and 97 % of the candidates deformable into a kept path
-        /// are deformable into one of the two nearest. With two walks the
-        /// building's filtering makes 44 % fewer checks and the classes found
-        /// are unchanged on 4,800 windows runs and within a standard error on
-        /// the poles and the building (docs/benchmarks.md, "Session 11").
+        /// on the building, and 97 % of the candidates deformable into a kept
+        /// path are deformable into one of the two nearest. With two walks
+        /// the building's filtering makes 44 % fewer checks and the classes
+        /// found are unchanged on 4,800 windows runs and within a standard
+        /// error on the poles and the building (docs/benchmarks.md, "Session
+        /// 11"). The chords of equal fractions were asked of the others too
+        /// until session 21: on 30 poles solves 33 of 7,332 such tests found a
+        /// copy, on the building none, for a tenth of the filtering's motion
+        /// checks and a third of its state checks; without them every windows
+        /// and building run of 100 returns the same paths (docs/benchmarks.md,
+        /// "Session 21").
         constexpr std::size_t firstRoundWalks = 2;
 
         struct Candidate
@@ -224,8 +229,7 @@ namespace ctopprm
         }
 
         /// The candidates shortest first, each kept unless it is deformable
-        /// into one kept before it (in full for the \p walkNearest kept
-        /// paths nearest it, by equal fractions for the others); a kept
+        /// into one of the \p walkNearest kept paths nearest it; a kept
         /// candidate becomes known when a known one is deformable into it.
         /// Returns the indices of those kept, shortest first. Once ptc fires
         /// it stops, with the candidates kept so far.
@@ -292,15 +296,14 @@ namespace ctopprm
                     for (std::size_t k = 0; k < kept.size(); ++k)
                         if (!(candidate.earlier && candidates[kept[k]].earlier))
                             nearest.emplace_back(profileDistance(*profile, keptProfiles[k], *distance), k);
-                    std::sort(nearest.begin(), nearest.end());
-                    for (std::size_t tried = 0; tried < nearest.size(); ++tried)
+                    const auto asked =
+                        nearest.begin() + static_cast<std::ptrdiff_t>(std::min(walkNearest, nearest.size()));
+                    std::partial_sort(nearest.begin(), asked, nearest.end());
+                    for (auto tried = nearest.begin(); tried != asked; ++tried)
                     {
-                        const std::size_t k = nearest[tried].second;
-                        const auto &other = candidates[kept[k]].path;
+                        const std::size_t k = tried->second;
                         const auto deformable =
-                            tried < walkNearest
-                                ? uvdDeformable(candidate.path, other, uvdResolution, ptc, *checkStates)
-                                : uvdEqualFractionsFree(candidate.path, other, uvdResolution, ptc, *checkStates);
+                            uvdDeformable(candidate.path, candidates[kept[k]].path, uvdResolution, ptc, *checkStates);
                         statistics.add(Statistic::uvdChecks, 1);
                         if (!deformable)
                             break;

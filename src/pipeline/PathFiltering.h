@@ -34,10 +34,8 @@ namespace ctopprm
     /// (tightenPath()) the classes it returns, and a path the prune would
     /// drop has its corners cut (the first round) or is tightened again (the
     /// second) before it is judged. The first round only drops the copies of
-    /// a class: a path is tested in full (uvdDeformable()) against the two
-    /// kept paths nearest it and by its chords of equal fractions
-    /// (uvdEqualFractionsFree()) against the others; the second tests every
-    /// pair in full. The result is sorted shortest first, pairwise not
+    /// a class: a path is tested (uvdDeformable()) against the two kept paths
+    /// nearest it, and no others; the second tests every pair. The result is sorted shortest first, pairwise not
     /// UVD-deformable, and none is longer than kappaS x the first. Its UVD
     /// checks are counted in \p statistics; \p observer, when set, sees the
     /// paths after each step of each round.
@@ -56,10 +54,9 @@ namespace ctopprm
     constexpr std::size_t everyKept = std::numeric_limits<std::size_t>::max();
 
     /// One class per path: keeps, shortest first, each path that is not
-    /// UVD-deformable into one already kept. A path is tested in full
-    /// (uvdDeformable()) against the \p walkNearest kept paths nearest it
-    /// and by its chords of equal fractions (uvdEqualFractionsFree()) against
-    /// the others. A path with the same states as an earlier one, no path
+    /// UVD-deformable (uvdDeformable()) into one of the \p walkNearest kept
+    /// paths nearest it (by the distances between their states at equal
+    /// fractions of their lengths), all of them by default. A path with the same states as an earlier one, no path
     /// having been kept between them, joins what that one joined (or that
     /// one) unasked: the answers are the same, and \p statistics counts the
     /// UVD checks made. When \p ptc fires, the paths kept so far.

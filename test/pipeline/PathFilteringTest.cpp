@@ -96,6 +96,31 @@ TEST(PathFiltering, KeepsTheShortestOfEachClass)
     EXPECT_EQ(checksKeeping({lowLong, high, lowShort}, {lowShort, high}), 2.0);
 }
 
+TEST(PathFiltering, AsksOnlyTheNearestKeptPathsItIsToldTo)
+{
+    //  y
+    //  7 +   high    +     three classes round two boxes: middle is
+    //  6 | +-------+ |     kept, then low (asked against middle), then
+    //  5 | +-------+ |     high: against middle and low, or middle alone
+    //  4 S   middle  G     (its nearest) when told to ask one
+    //  3 | +-------+ |
+    //  2 | +-------+ |
+    //  1 +   low     +
+    //    0 2       6 8
+    const auto si = test::planarWorld(8, 8, {{2, 2, 6, 3}, {2, 5, 6, 6}}, 0.0005);
+    const auto middle = test::polyline(si, {{1, 4}, {7, 4}});
+    const auto low = test::polyline(si, {{1, 4}, {1.5, 1}, {6.5, 1}, {7, 4}});
+    const auto high = test::polyline(si, {{1, 4}, {1.5, 7}, {6.5, 7}, {7, 4}});
+    for (const std::size_t walkNearest : {everyKept, std::size_t{1}})
+    {
+        PlannerStatistics statistics;
+        const auto kept = keepDistinct({high, low, middle}, 0.05, never, statistics, walkNearest);
+        ASSERT_EQ(kept.size(), 3u);
+        EXPECT_NEAR(kept[0].length(), 6.0, 1e-12);
+        EXPECT_EQ(statistics[Statistic::uvdChecks], walkNearest == 1 ? 2.0 : 3.0) << "walkNearest " << walkNearest;
+    }
+}
+
 TEST(PathFiltering, ACopyJoinsWhatItsFirstTwinJoinedUnasked)
 {
     const auto si = world();
