@@ -73,13 +73,12 @@ namespace ctopprm
         // deformable as they are: no shortening needed (a third of the
         // clustering's motion checks on the windows maps; docs/benchmarks.md,
         // "Connections deformable before shortening"). On the building four
-        // in five of these tests find every chord free, so runs of chords go
-        // to hulls from the first (docs/benchmarks.md, "Session 20").
+        // in five of these tests find every chord free.
         const RoadmapPathView viewFirst(roadmap_, key.first);
         const RoadmapPathView viewSecond(roadmap_, key.second);
         const auto &rawFirst = viewFirst.path();
         const auto &rawSecond = viewSecond.path();
-        const auto freeAsTheyAre = uvdEqualFractionsFree(rawFirst, rawSecond, uvdResolution_, ptc, pool_, Expect::free);
+        const auto freeAsTheyAre = uvdEqualFractionsFree(rawFirst, rawSecond, uvdResolution_, ptc, pool_);
         statistics_.add(Statistic::uvdChecks, 1);
         if (freeAsTheyAre == true && !ptc)
         {

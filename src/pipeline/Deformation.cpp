@@ -161,19 +161,13 @@ namespace ctopprm
         /// first): a hull costs a few motion checks.
         constexpr std::size_t minHullRun = 4;
 
-        /// The chords of equal fractions tested one by one, coarse to fine,
-        /// before any hull: a pass that meets a blocked chord mostly meets it
-        /// among the first few (2.8 motion checks a blocked pass on the
-        /// building), where a hull would be spent.
-        constexpr std::size_t chordsBeforeHulls = 8;
-
         /// Whether every chord a[k]-b[k] (k < n) is free; nothing once ptc has
-        /// fired. Past the first \p beforeHulls, a chord on a run whose ends
-        /// stay on one segment of each path is left to one hull of the run,
-        /// tried when the first of its chords is asked (on the building a pass
-        /// that finds every chord free made 72 motion checks).
+        /// fired. A chord on a run whose ends stay on one segment of each path
+        /// is left to one hull of the run, tried when the first of its chords
+        /// is asked (on the building a pass that finds every chord free made
+        /// 72 motion checks chord by chord).
         std::optional<bool> equalFractionsFree(Chords &chords, const ArcLengthSamples &pa, const ArcLengthSamples &pb,
-                                               std::size_t n, std::size_t beforeHulls)
+                                               std::size_t n)
         {
             // The runs whose hulls were tried, and whether each was shown free;
             // no more are tried once it is full.
@@ -206,30 +200,29 @@ namespace ctopprm
                 tried[triedCount++] = {first, last, free};
                 return free;
             };
-            std::optional<bool> allFree = true;
-            std::size_t asked = 0;
+            bool interrupted = false;
+            bool blocked = false;
             forEachCoarseToFine(n, [&](std::size_t k) {
-                if (asked++ >= beforeHulls && chords.hasHulls())
+                if (chords.hasHulls())
                 {
                     const auto shown = shownFree(k);
-                    if (!shown)
-                    {
-                        allFree = std::nullopt;
-                        return false;
-                    }
-                    if (*shown)
-                        return true;
+                    interrupted = !shown;
+                    if (!shown || *shown)
+                        return shown.has_value();
                 }
-                allFree = chords.free(k, k);
-                return allFree == true;
+                const auto free = chords.free(k, k);
+                interrupted = !free;
+                blocked = free == false;
+                return free == true;
             });
-            return allFree;
+            if (interrupted)
+                return std::nullopt;
+            return !blocked;
         }
 
         std::optional<bool> deformable(const ompl::geometric::PathGeometric &pathA,
                                        const ompl::geometric::PathGeometric &pathB, double uvdResolution, bool walk,
-                                       const ompl::base::PlannerTerminationCondition &ptc, StatePool &pool,
-                                       Expect expect = Expect::blocked)
+                                       const ompl::base::PlannerTerminationCondition &ptc, StatePool &pool)
         {
             // Each path's arc lengths once: its length, the sample count and
             // the band read them (a path's length is a pass over its states).
@@ -246,13 +239,16 @@ namespace ctopprm
             pb.resize(n);
             Chords chords(pa, pb, uvdResolution, ptc, pool);
 
-            const std::optional<bool> allFree =
-                equalFractionsFree(chords, pa, pb, n, expect == Expect::free ? 0 : chordsBeforeHulls);
-            if (allFree != false || !walk)
-                return allFree;
+            if (!walk)
+                return equalFractionsFree(chords, pa, pb, n);
 
             // A monotone walk from (0, 0) to (n-1, n-1): the diagonal step first,
             // then the step that brings the two back towards equal fractions.
+            // Taking the diagonal whenever its chord is free, it finds every
+            // pair whose chords of equal fractions are all free: a pass over
+            // them first cost a few checks each pair it did not find, most of
+            // the filtering's (poles -3.8 % instructions a solve without it;
+            // docs/benchmarks.md, "Session 21").
             const auto band =
                 static_cast<std::size_t>(std::ceil(std::abs(pa.length() - pb.length()) / uvdResolution)) + 1;
             std::size_t i = 0;
@@ -349,10 +345,9 @@ namespace ctopprm
 
     std::optional<bool> uvdEqualFractionsFree(const ompl::geometric::PathGeometric &a,
                                               const ompl::geometric::PathGeometric &b, double uvdResolution,
-                                              const ompl::base::PlannerTerminationCondition &ptc, StatePool &pool,
-                                              Expect expect)
+                                              const ompl::base::PlannerTerminationCondition &ptc, StatePool &pool)
     {
-        return deformable(a, b, uvdResolution, false, ptc, pool, expect);
+        return deformable(a, b, uvdResolution, false, ptc, pool);
     }
 
     std::optional<bool> uvdEqualFractionsFree(const ompl::geometric::PathGeometric &a,

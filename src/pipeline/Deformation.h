@@ -17,12 +17,12 @@ namespace ctopprm
     /// arc-length fractions, and chords are tested through si->checkMotion
     /// (so a user's motion validator decides).
     ///
-    /// First the chords of equal fractions are tested coarse to fine: when all
-    /// are free the paths are deformable (the paper's test). When one is
-    /// blocked, the sweep may let one path run ahead of the other: a monotone
-    /// matching of the samples, each step advancing one path or both by one
+    /// When every chord of equal fractions is free the paths are deformable
+    /// (the paper's test). Beyond it, the sweep may let one path run ahead of
+    /// the other: a monotone matching of the samples, each step advancing one path or both by one
     /// sample and never more than ceil(||a| - |b|| / uvdResolution) + 1
-    /// samples apart, every matched chord free. That covers the gap between
+    /// samples apart, every matched chord free, found greedily from the start
+    /// with the step of equal fractions first. That covers the gap between
     /// normalised and absolute arc length: two taut paths round the same
     /// corner, one a little longer, are one class although at equal fractions
     /// one is past the corner and the other is not. Because the matching is
@@ -49,31 +49,20 @@ namespace ctopprm
                                       double uvdResolution, const ompl::base::PlannerTerminationCondition &ptc,
                                       StatePool &pool);
 
-    /// The first test of uvdDeformable() alone: whether every chord of equal
-    /// fractions is free, the paper's UVD test. True implies uvdDeformable()
-    /// is true; false says nothing of it. Nothing when \p ptc fired first.
+    /// The paper's UVD test alone: whether every chord of equal fractions is
+    /// free, tested coarse to fine, runs of them put to hull certificates
+    /// where the validator has them. True implies uvdDeformable() is true;
+    /// false says nothing of it. Nothing when \p ptc fired first.
     std::optional<bool> uvdEqualFractionsFree(const ompl::geometric::PathGeometric &a,
                                               const ompl::geometric::PathGeometric &b, double uvdResolution,
                                               const ompl::base::PlannerTerminationCondition &ptc);
-    /// What a caller of uvdEqualFractionsFree() expects, which decides only
-    /// what the checks cost, never the answer. Between two classes a pass
-    /// mostly meets a blocked chord among its first few, so these are asked
-    /// one by one before runs of chords are put to hull certificates;
-    /// expecting every chord free, runs are put to hulls from the first.
-    enum class Expect
-    {
-        blocked,
-        free
-    };
-
     /// uvdEqualFractionsFree() with its scratch states from \p pool.
     std::optional<bool> uvdEqualFractionsFree(const ompl::geometric::PathGeometric &a,
                                               const ompl::geometric::PathGeometric &b, double uvdResolution,
-                                              const ompl::base::PlannerTerminationCondition &ptc, StatePool &pool,
-                                              Expect expect = Expect::blocked);
+                                              const ompl::base::PlannerTerminationCondition &ptc, StatePool &pool);
 
     /// Calls \p visit(k) for the fractions k = 0..n-1 in the order in which
-    /// uvdDeformable() tests them: every 2^j-th index for decreasing j, each
+    /// uvdEqualFractionsFree() tests them: every 2^j-th index for decreasing j, each
     /// index once, so a blocked region is met after a few tests whatever its
     /// place along the paths. Stops when \p visit returns false; returns
     /// whether every index was visited. Needs no memory, so a chord of a

@@ -267,11 +267,11 @@ TEST(Deformation, TheWalkCertifiesTheFreePartOfARefusedRunByHalvingIt)
     EXPECT_LT(after.hulls - middle.hulls, 15u);
 }
 
-TEST(Deformation, ExpectingEveryChordFreeChangesTheChecksNotTheAnswer)
+TEST(Deformation, TheWalkTakesEveryChordOfEqualFractionsWhenAllAreFree)
 {
-    // Two parallel paths with nothing between them, and two with a box
-    // between them: expecting every chord free, the first pair's chords are
-    // shown by a hull without a motion check; the answers do not change.
+    // Two parallel paths with nothing between them: the walk goes along the
+    // chords of equal fractions, one certificate for the run, no motion
+    // check. With a box between two others it is stuck.
     const std::vector<test::Rect> obstacles{{8, 1.8, 8.5, 2.2}};
     const auto si = planarWorld(10, 6, obstacles, 0.001);
     si->setMotionValidator(std::make_shared<test::RectangleHullValidator>(si, obstacles));
@@ -279,17 +279,12 @@ TEST(Deformation, ExpectingEveryChordFreeChangesTheChecksNotTheAnswer)
     const auto high = polyline(si, {{0.5, 3}, {9.5, 3}});
     const auto top = polyline(si, {{0.5, 4}, {9.5, 4}});
     StatePool pool(si);
-    for (const auto &[a, b, free] : {std::make_tuple(&high, &top, true), std::make_tuple(&low, &high, false)})
-    {
-        const auto before = threadCheckCounts();
-        EXPECT_EQ(uvdEqualFractionsFree(*a, *b, 0.05, never, pool, Expect::blocked), free);
-        const auto middle = threadCheckCounts();
-        EXPECT_EQ(uvdEqualFractionsFree(*a, *b, 0.05, never, pool, Expect::free), free);
-        const auto after = threadCheckCounts();
-        if (free)
-        {
-            EXPECT_GT(middle.motions - before.motions, 0u);
-            EXPECT_EQ(after.motions - middle.motions, 0u);
-        }
-    }
+    ASSERT_EQ(uvdEqualFractionsFree(high, top, 0.05, never, pool), true);
+    const auto before = threadCheckCounts();
+    EXPECT_EQ(uvdDeformable(high, top, 0.05, never, pool), true);
+    const auto after = threadCheckCounts();
+    EXPECT_EQ(after.motions - before.motions, 0u);
+    EXPECT_EQ(after.hulls - before.hulls, 1u);
+    EXPECT_EQ(uvdEqualFractionsFree(low, high, 0.05, never, pool), false);
+    EXPECT_EQ(uvdDeformable(low, high, 0.05, never, pool), false);
 }
