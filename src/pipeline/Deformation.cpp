@@ -22,8 +22,7 @@ namespace ctopprm
         /// positions. Nothing of the order of the sample count is allocated:
         /// a fine check has hundreds of thousands of samples, and zeroing a
         /// table of them kept the termination condition waiting 3 ms (page
-        /// faults; a map of every chord took 10 ms to free). The walk may
-        /// test again a few chords of equal fractions the first pass tested.
+        /// faults; a map of every chord took 10 ms to free).
         class Chords
         {
         public:
@@ -149,7 +148,7 @@ namespace ctopprm
                 std::size_t j{std::numeric_limits<std::size_t>::max()};
                 bool free{false};
             };
-            std::array<Tested, 6> recent_{}; ///< the last off-diagonal answers, a ring
+            std::array<Tested, 6> recent_{}; ///< the last answers, a ring
             std::size_t next_{0};
             double lastBlocked_{-1.0}; ///< the fraction of the last blocked chord's invalid point; -1 before any
             static constexpr std::size_t noEnd = std::numeric_limits<std::size_t>::max();
