@@ -19,10 +19,10 @@ namespace ctopprm
     ///
     /// When every chord of equal fractions is free the paths are deformable
     /// (the paper's test). Beyond it, the sweep may let one path run ahead of
-    /// the other: a monotone matching of the samples, each step advancing one path or both by one
-    /// sample and never more than ceil(||a| - |b|| / uvdResolution) + 1
-    /// samples apart, every matched chord free, found greedily from the start
-    /// with the step of equal fractions first. That covers the gap between
+    /// the other: a monotone matching of the samples, each step advancing one
+    /// path or both by one sample and never more than ceil(||a| - |b|| /
+    /// uvdResolution) + 1 samples apart, every matched chord free, found
+    /// greedily from the start with the step of equal fractions first. That covers the gap between
     /// normalised and absolute arc length: two taut paths round the same
     /// corner, one a little longer, are one class although at equal fractions
     /// one is past the corner and the other is not. Because the matching is
@@ -62,11 +62,11 @@ namespace ctopprm
                                               const ompl::base::PlannerTerminationCondition &ptc, StatePool &pool);
 
     /// Calls \p visit(k) for the fractions k = 0..n-1 in the order in which
-    /// uvdEqualFractionsFree() tests them: every 2^j-th index for decreasing j, each
-    /// index once, so a blocked region is met after a few tests whatever its
-    /// place along the paths. Stops when \p visit returns false; returns
-    /// whether every index was visited. Needs no memory, so a chord of a
-    /// million points costs only the points tested.
+    /// uvdEqualFractionsFree() tests them: every 2^j-th index for decreasing
+    /// j, each index once, so a blocked region is met after a few tests
+    /// whatever its place along the paths. Stops when \p visit returns false;
+    /// returns whether every index was visited. Needs no memory, so a chord
+    /// of a million points costs only the points tested.
     template <typename Visit> bool forEachCoarseToFine(std::size_t n, Visit &&visit)
     {
         if (n == 0)

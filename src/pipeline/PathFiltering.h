@@ -35,10 +35,10 @@ namespace ctopprm
     /// drop has its corners cut (the first round) or is tightened again (the
     /// second) before it is judged. The first round only drops the copies of
     /// a class: a path is tested (uvdDeformable()) against the two kept paths
-    /// nearest it, and no others; the second tests every pair. The result is sorted shortest first, pairwise not
-    /// UVD-deformable, and none is longer than kappaS x the first. Its UVD
-    /// checks are counted in \p statistics; \p observer, when set, sees the
-    /// paths after each step of each round.
+    /// nearest it, and no others; the second tests every pair. The result is
+    /// sorted shortest first, pairwise not UVD-deformable, and none is longer
+    /// than kappaS x the first. Its UVD checks are counted in \p statistics;
+    /// \p observer, when set, sees the paths after each step of each round.
     ///
     /// When \p ptc fires it returns the paths that had passed the filter so
     /// far (sorted, none longer than kappaS x the first), possibly none:
@@ -56,9 +56,9 @@ namespace ctopprm
     /// One class per path: keeps, shortest first, each path that is not
     /// UVD-deformable (uvdDeformable()) into one of the \p walkNearest kept
     /// paths nearest it (by the distances between their states at equal
-    /// fractions of their lengths), all of them by default. A path with the same states as an earlier one, no path
-    /// having been kept between them, joins what that one joined (or that
-    /// one) unasked: the answers are the same, and \p statistics counts the
+    /// fractions of their lengths), all of them by default. A path with the
+    /// same states as an earlier one, no path having been kept between them,
+    /// joins what that one joined (or that one) unasked: the answers are the same, and \p statistics counts the
     /// UVD checks made. When \p ptc fires, the paths kept so far.
     std::vector<ompl::geometric::PathGeometric> keepDistinct(std::vector<ompl::geometric::PathGeometric> paths,
                                                              double uvdResolution,
