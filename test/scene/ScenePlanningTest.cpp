@@ -2,14 +2,17 @@
 // the properties a user relies on, for several seeds on every query.
 
 #include <ctopprm/CTopPRM.h>
+#include <ctopprm/HullValidator.h>
 #include <ctopprm/scene/GateLabeller.h>
 #include <ctopprm/scene/SceneLoader.h>
 #include <ctopprm/scene/SceneSetup.h>
 
 #include "IndependentClearance.h"
+#include "pipeline/CheckCounts.h"
 #include "pipeline/Deformation.h"
 
 #include <ompl/base/goals/GoalState.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
 
 #include <gtest/gtest.h>
 
@@ -35,10 +38,41 @@ namespace
         double kappaS{};
     };
 
+    /// A motion validator's answers and certificates, but never saying its
+    /// motion check is exact: the planner then asks every motion it needs.
+    class NotSaidExact : public ompl::base::MotionValidator, public HullValidator
+    {
+    public:
+        NotSaidExact(const ompl::base::SpaceInformationPtr &si, ompl::base::MotionValidatorPtr inner)
+            : ompl::base::MotionValidator(si), inner_(std::move(inner))
+        {}
+        bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const override
+        {
+            return inner_->checkMotion(s1, s2);
+        }
+        bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2,
+                         std::pair<ompl::base::State *, double> &lastValid) const override
+        {
+            return inner_->checkMotion(s1, s2, lastValid);
+        }
+        bool checkHull(const ompl::base::State *const *states, std::size_t count) const override
+        {
+            return dynamic_cast<const HullValidator &>(*inner_).checkHull(states, count);
+        }
+
+    private:
+        ompl::base::MotionValidatorPtr inner_;
+    };
+
     Outcome plan(const scene::Scene &scene, const scene::Query &query, unsigned int seed, double kappaS = 0.0,
-                 std::optional<scene::MotionCheck> motionCheck = std::nullopt)
+                 std::optional<scene::MotionCheck> motionCheck = std::nullopt, bool sayExact = true)
     {
         auto ss = scene::makeSimpleSetup(scene, query, motionCheck.value_or(scene.motionCheck));
+        if (!sayExact)
+        {
+            const auto &si = ss->getSpaceInformation();
+            si->setMotionValidator(std::make_shared<NotSaidExact>(si, si->getMotionValidator()));
+        }
         auto planner = std::make_shared<CTopPRM>(ss->getSpaceInformation());
         CTopPRMSettings settings;
         setKnownSettings(settings, query.settings);
@@ -118,6 +152,41 @@ TEST(ScenePlanning, DiscreteMotionCheckKeepsEveryPathARobotRadiusFromEveryObstac
                 const auto out = plan(scene, query, seed, 0.0, scene::MotionCheck::Discrete);
                 expectUsableDistinctPaths(scene, query, out, scene.resolution);
             }
+    }
+}
+
+TEST(ScenePlanning, AnExactMotionCheckChangesTheChecksNotThePaths)
+{
+    // The swept-sphere check says it is exact, so the shortenings do not ask
+    // it again for pieces of motions it passed: the same paths, state for
+    // state, with fewer motion checks than when it does not say so.
+    for (const auto *name : {"windows-1-3-1", "poles", "building"})
+    {
+        const auto scene = scene::loadScene(scenePath(name));
+        ASSERT_EQ(scene.motionCheck, scene::MotionCheck::SweptSphere);
+        for (const auto &query : scene.queries)
+        {
+            SCOPED_TRACE(std::string(name) + " " + query.name);
+            const auto before = threadCheckCounts().motions;
+            const auto trusted = plan(scene, query, 1);
+            const auto middle = threadCheckCounts().motions;
+            const auto asked = plan(scene, query, 1, 0.0, std::nullopt, false);
+            const auto after = threadCheckCounts().motions;
+            ASSERT_EQ(trusted.paths.size(), asked.paths.size());
+            for (std::size_t i = 0; i < trusted.paths.size(); ++i)
+            {
+                const auto &a = trusted.paths[i];
+                const auto &b = asked.paths[i];
+                ASSERT_EQ(a.getStateCount(), b.getStateCount()) << "path " << i;
+                const unsigned int dimension = a.getSpaceInformation()->getStateDimension();
+                for (unsigned int k = 0; k < a.getStateCount(); ++k)
+                    for (unsigned int d = 0; d < dimension; ++d)
+                        EXPECT_EQ(a.getState(k)->as<ompl::base::RealVectorStateSpace::StateType>()->values[d],
+                                  b.getState(k)->as<ompl::base::RealVectorStateSpace::StateType>()->values[d])
+                            << "path " << i << " state " << k;
+            }
+            EXPECT_LT(middle - before, after - middle);
+        }
     }
 }
 
