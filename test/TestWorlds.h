@@ -157,6 +157,9 @@ namespace ctopprm::test
             return true;
         }
 
+    protected:
+        const std::vector<Rect> &rectangles() const { return rectangles_; }
+
     private:
         std::vector<Rect> rectangles_;
     };
@@ -170,7 +173,7 @@ namespace ctopprm::test
     public:
         ExactRectangleValidator(const ompl::base::SpaceInformationPtr &si, std::vector<Rect> rectangles,
                                 bool declaresExact)
-            : RectangleHullValidator(si, rectangles), rectangles_(std::move(rectangles)), declaresExact_(declaresExact)
+            : RectangleHullValidator(si, std::move(rectangles)), declaresExact_(declaresExact)
         {}
 
         bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const override
@@ -179,7 +182,7 @@ namespace ctopprm::test
                 return false;
             const auto [ax, ay] = xy(s1);
             const auto [bx, by] = xy(s2);
-            for (const auto &r : rectangles_)
+            for (const auto &r : rectangles())
             {
                 double low = 0.0;
                 double high = 1.0;
@@ -203,7 +206,6 @@ namespace ctopprm::test
         bool checksMotionsExactly() const override { return declaresExact_; }
 
     private:
-        std::vector<Rect> rectangles_;
         bool declaresExact_;
     };
 } // namespace ctopprm::test

@@ -41,6 +41,14 @@ namespace ctopprm
         return dynamic_cast<const HullValidator *>(si.getMotionValidator().get());
     }
 
+    /// Whether a piece of a motion that passed passes too, unasked: \p
+    /// hulls (hullValidatorOf()) checks motions exactly. The shortenings'
+    /// paths are made of motions that passed, so their pieces need no check.
+    inline bool piecesOfPassedMotionsPass(const HullValidator *hulls)
+    {
+        return hulls != nullptr && hulls->checksMotionsExactly();
+    }
+
     /// validator.checkHull(states, count), counted.
     inline bool countedCheckHull(const HullValidator &validator, const ompl::base::State *const *states,
                                  std::size_t count)

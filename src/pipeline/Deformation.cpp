@@ -205,9 +205,13 @@ namespace ctopprm
                 if (chords.hasHulls())
                 {
                     const auto shown = shownFree(k);
-                    interrupted = !shown;
-                    if (!shown || *shown)
-                        return shown.has_value();
+                    if (!shown)
+                    {
+                        interrupted = true;
+                        return false;
+                    }
+                    if (*shown)
+                        return true;
                 }
                 const auto free = chords.free(k, k);
                 interrupted = !free;

@@ -97,7 +97,7 @@ namespace ctopprm
             // path sweep a triangle: a validator that certifies it answers for
             // all of them at once (the same reach as point by point).
             const HullValidator *hulls = hullValidatorOf(*si);
-            const bool piecesPass = hulls != nullptr && hulls->checksMotionsExactly();
+            const bool piecesPass = piecesOfPassedMotionsPass(hulls);
             const PooledState fanFirst(pool);
             const PooledState fanLast(pool);
             auto fanFree = [&](std::size_t first, std::size_t last) {
@@ -307,7 +307,7 @@ namespace ctopprm
             ompl::base::State *freeA = chordEnds[2].get();
             ompl::base::State *freeB = chordEnds[3].get();
             const HullValidator *hulls = hullValidatorOf(*si);
-            const bool piecesPass = hulls != nullptr && hulls->checksMotionsExactly();
+            const bool piecesPass = piecesOfPassedMotionsPass(hulls);
             PeriodicCheck stop(ptc, 16);
             bool continued = false;
             for (std::size_t i = first; i + 1 < n && !stop.fired(); ++i)

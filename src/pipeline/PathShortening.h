@@ -57,11 +57,11 @@ namespace ctopprm
     /// chord, if the motions to them from its neighbours pass too (pieces of
     /// the corner's segments, not asked of an exact check). The chords sweep
     /// the cut-off triangle, so the result keeps the class; a corner against
-    /// an obstacle costs one motion check. Where the motion validator is a HullValidator, the
-    /// chords past the first free one are asked as one band (the hull of
-    /// that chord and the deepest), the same cut where it is certified. A
-    /// vertex closer than \p uvdResolution to the last one kept is dropped
-    /// when the motion past it is free.
+    /// an obstacle costs one motion check. Where the motion validator is a
+    /// HullValidator, the chords past the first free one are asked as one
+    /// band (the hull of that chord and the deepest), the same cut where it
+    /// is certified. A vertex closer than \p uvdResolution to the last one
+    /// kept is dropped when the motion past it is free.
     ///
     /// Why: shortenPath() stops at a corner in free space when neither of its
     /// neighbours sees past it (a path that enters a tunnel at one edge,

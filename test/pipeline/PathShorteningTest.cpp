@@ -435,6 +435,32 @@ TEST(PathShortening, NoCutIsShorterThanItsLowerBound)
     EXPECT_GT(tight, compared / 2);
 }
 
+namespace
+{
+    /// \p shorten of the polyline \p points in a width x height world of
+    /// \p boxes, whose exact rectangle validator says it is exact when \p
+    /// declaresExact; the checks the shortening made into \p checks. The
+    /// polyline and the result are made of motions that pass.
+    template <typename Shorten>
+    ompl::geometric::PathGeometric withExactCheck(double width, double height, const std::vector<test::Rect> &boxes,
+                                                  double resolution,
+                                                  const std::vector<std::pair<double, double>> &points,
+                                                  bool declaresExact, CheckCounts &checks, Shorten &&shorten)
+    {
+        const auto si = test::planarWorld(width, height, boxes, resolution);
+        si->setMotionValidator(std::make_shared<test::ExactRectangleValidator>(si, boxes, declaresExact));
+        StatePool pool(si);
+        const auto path = test::polyline(si, points);
+        EXPECT_TRUE(path.check());
+        const auto before = threadCheckCounts();
+        auto result = shorten(path, pool);
+        const auto after = threadCheckCounts();
+        checks = {after.states - before.states, after.motions - before.motions, after.hulls - before.hulls};
+        EXPECT_TRUE(result.check());
+        return result;
+    }
+} // namespace
+
 TEST(PathShortening, AnExactCheckIsNotAskedAgainForThePiecesOfACutCorner)
 {
     // The first corner wraps the box's corner (3, 1) and stays; the second,
@@ -442,26 +468,17 @@ TEST(PathShortening, AnExactCheckIsNotAskedAgainForThePiecesOfACutCorner)
     // pieces of the corner's segments.
     const std::vector<test::Rect> box{{1, 1, 3, 3}};
     const std::vector<std::pair<double, double>> corners{{0, 0.999}, {3.001, 0.999}, {3.001, 4}, {4.5, 4.8}};
-    auto cutWith = [&](bool declaresExact, std::uint64_t &motions) {
-        const auto si = test::planarWorld(5, 5, box, 0.001);
-        si->setMotionValidator(std::make_shared<test::ExactRectangleValidator>(si, box, declaresExact));
-        StatePool pool(si);
-        const auto path = test::polyline(si, corners);
-        EXPECT_TRUE(path.check());
-        const auto before = threadCheckCounts().motions;
-        auto cut = cutCorners(path, 0.1, never, pool);
-        motions = threadCheckCounts().motions - before;
-        EXPECT_TRUE(cut.check());
-        return cut;
+    auto cut = [](const ompl::geometric::PathGeometric &path, StatePool &pool) {
+        return cutCorners(path, 0.1, never, pool);
     };
-    std::uint64_t asked = 0;
-    std::uint64_t trusted = 0;
-    const auto askedCut = cutWith(false, asked);
-    const auto trustedCut = cutWith(true, trusted);
+    CheckCounts asked;
+    CheckCounts trusted;
+    const auto askedCut = withExactCheck(5, 5, box, 0.001, corners, false, asked, cut);
+    const auto trustedCut = withExactCheck(5, 5, box, 0.001, corners, true, trusted, cut);
     expectSamePaths(trustedCut, askedCut);
     ASSERT_EQ(trustedCut.getStateCount(), 5u);
     EXPECT_EQ(test::xy(trustedCut.getState(1)), std::make_pair(3.001, 0.999));
-    EXPECT_EQ(trusted + 2, asked);
+    EXPECT_EQ(trusted.motions + 2, asked.motions);
 }
 
 TEST(PathShortening, AnExactCheckIsNotAskedForTheAnchorsOwnSegment)
@@ -469,23 +486,13 @@ TEST(PathShortening, AnExactCheckIsNotAskedForTheAnchorsOwnSegment)
     // From each anchor the pull's first fan lies on the anchor's own segment.
     const std::vector<test::Rect> box{{1.5, 1.0, 3.5, 2.5}};
     const std::vector<std::pair<double, double>> detour{{0.2, 2}, {0.5, 3.8}, {2.5, 3.8}, {4.5, 3.8}, {4.8, 2}};
-    auto shortenWith = [&](bool declaresExact, CheckCounts &checks) {
-        const auto si = test::planarWorld(5, 4, box, 0.0005);
-        si->setMotionValidator(std::make_shared<test::ExactRectangleValidator>(si, box, declaresExact));
-        StatePool pool(si);
-        const auto path = test::polyline(si, detour);
-        EXPECT_TRUE(path.check());
-        const auto before = threadCheckCounts();
-        auto shortened = shortenPath(path, 0.05, never, pool);
-        const auto after = threadCheckCounts();
-        checks = {after.states - before.states, after.motions - before.motions, after.hulls - before.hulls};
-        EXPECT_TRUE(shortened.check());
-        return shortened;
+    auto shorten = [](const ompl::geometric::PathGeometric &path, StatePool &pool) {
+        return shortenPath(path, 0.05, never, pool);
     };
     CheckCounts asked;
     CheckCounts trusted;
-    const auto askedPath = shortenWith(false, asked);
-    const auto trustedPath = shortenWith(true, trusted);
+    const auto askedPath = withExactCheck(5, 4, box, 0.0005, detour, false, asked, shorten);
+    const auto trustedPath = withExactCheck(5, 4, box, 0.0005, detour, true, trusted, shorten);
     expectSamePaths(trustedPath, askedPath);
     EXPECT_LT(trustedPath.length(), 0.9 * test::polyline(test::planarWorld(5, 4, box), detour).length());
     EXPECT_LE(trusted.motions, asked.motions);

@@ -44,7 +44,9 @@ namespace
     {
     public:
         NotSaidExact(const ompl::base::SpaceInformationPtr &si, ompl::base::MotionValidatorPtr inner)
-            : ompl::base::MotionValidator(si), inner_(std::move(inner))
+            : ompl::base::MotionValidator(si)
+            , inner_(std::move(inner))
+            , hulls_(dynamic_cast<const HullValidator &>(*inner_))
         {}
         bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const override
         {
@@ -57,11 +59,12 @@ namespace
         }
         bool checkHull(const ompl::base::State *const *states, std::size_t count) const override
         {
-            return dynamic_cast<const HullValidator &>(*inner_).checkHull(states, count);
+            return hulls_.checkHull(states, count);
         }
 
     private:
         ompl::base::MotionValidatorPtr inner_;
+        const HullValidator &hulls_;
     };
 
     Outcome plan(const scene::Scene &scene, const scene::Query &query, unsigned int seed, double kappaS = 0.0,
