@@ -64,6 +64,7 @@ add_library(ctopprm
   src/pipeline/PathGraph.cpp
   src/pipeline/PathSampling.cpp
   src/pipeline/StatePool.cpp
+  src/pipeline/SharedStatePaths.cpp
   src/pipeline/PrefixTree.cpp
   src/pipeline/PathShortening.cpp
   src/pipeline/Deformation.cpp

@@ -14,6 +14,7 @@
 #include <ompl/geometric/SimpleSetup.h>
 
 #include <algorithm>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -207,5 +208,25 @@ namespace ctopprm::test
 
     private:
         bool declaresExact_;
+    };
+
+    /// The discrete check that throws from its \p limit-th motion on, as a
+    /// user's validator may in the middle of a stage.
+    class ThrowingMotionValidator : public ompl::base::DiscreteMotionValidator
+    {
+    public:
+        ThrowingMotionValidator(const ompl::base::SpaceInformationPtr &si, int limit)
+            : ompl::base::DiscreteMotionValidator(si), left_(limit)
+        {}
+
+        bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const override
+        {
+            if (--left_ <= 0)
+                throw std::runtime_error("ThrowingMotionValidator: the motion check failed");
+            return ompl::base::DiscreteMotionValidator::checkMotion(s1, s2);
+        }
+
+    private:
+        mutable int left_;
     };
 } // namespace ctopprm::test

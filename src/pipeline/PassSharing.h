@@ -50,20 +50,21 @@ namespace ctopprm
     };
 
     /// Runs \p pass(path, earlierPrefix, trace, earlierSuffixes) over each
-    /// of \p paths in order, each result in its path's place; after a
-    /// finished pass (trace.finished) \p record(path, id, nodes, trace,
-    /// places) adds its points to the places. Stops when \p ptc fires, with
-    /// the results of the paths before.
+    /// of \p paths in order, each result appended to \p results (empty,
+    /// the caller's, so that views among them are the caller's to release
+    /// whatever happens); after a finished pass (trace.finished) \p
+    /// record(path, id, nodes, trace, places) adds its points to the places.
+    /// Stops when \p ptc fires, with the results of the paths before.
     template <typename Trace, typename Places, typename Pass, typename Record>
-    std::vector<ompl::geometric::PathGeometric>
-    eachSharingWork(const std::vector<ompl::geometric::PathGeometric> &paths,
-                    const ompl::base::PlannerTerminationCondition &ptc, Pass &&pass, Record &&record)
+    void eachSharingWork(const std::vector<ompl::geometric::PathGeometric> &paths,
+                         const ompl::base::PlannerTerminationCondition &ptc, Pass &&pass, Record &&record,
+                         std::vector<ompl::geometric::PathGeometric> &results)
     {
         PrefixTree prefixes;
         PrefixTree suffixes;
         Places places;
-        std::vector<ompl::geometric::PathGeometric> results;
         std::vector<std::optional<Trace>> traces;
+        // Growing, the vector would copy its paths, and views would free what they share.
         results.reserve(paths.size());
         traces.reserve(paths.size());
         for (std::size_t i = 0; i < paths.size() && !ptc; ++i)
@@ -84,6 +85,5 @@ namespace ctopprm
             record(path, i, nodes, trace, places);
             traces.back() = std::move(trace);
         }
-        return results;
     }
 } // namespace ctopprm

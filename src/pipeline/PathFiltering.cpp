@@ -4,6 +4,7 @@
 #include "pipeline/PathMoves.h"
 #include "pipeline/PathSampling.h"
 #include "pipeline/PathShortening.h"
+#include "pipeline/SharedStatePaths.h"
 #include "pipeline/StateDistance.h"
 #include "pipeline/StatePool.h"
 
@@ -36,11 +37,6 @@ namespace ctopprm
             return order;
         }
 
-        /// A shortening of every path of a list, in its order; fewer paths when ptc fired.
-        using Shortening = std::vector<ompl::geometric::PathGeometric> (*)(
-            const std::vector<ompl::geometric::PathGeometric> &, double,
-            const ompl::base::PlannerTerminationCondition &, StatePool &);
-
         std::vector<ompl::geometric::PathGeometric>
         tightenEach(const std::vector<ompl::geometric::PathGeometric> &paths, double uvdResolution,
                     const ompl::base::PlannerTerminationCondition &ptc, StatePool &pool)
@@ -55,46 +51,30 @@ namespace ctopprm
             return result;
         }
 
-        /// A second shortening of a round, and a length none of its results
-        /// is shorter than (0 when nothing better is known).
-        struct Reshortening
-        {
-            Shortening shorten;
-            double (*lowerBound)(const ompl::geometric::PathGeometric &, double uvdResolution);
-        };
-
-        double noLowerBound(const ompl::geometric::PathGeometric &, double)
-        {
-            return 0.0;
-        }
-
-        /// A class is never pruned because the pull stopped short of its
-        /// shortest path: the paths beyond the bound are given \p again
-        /// first, but for those it cannot bring back under the bound, which
-        /// the prune drops whether shortened again or not.
-        void shortenTheLongAgain(std::vector<ompl::geometric::PathGeometric> &paths, double kappaS,
-                                 const Reshortening &again, double uvdResolution,
-                                 const ompl::base::PlannerTerminationCondition &ptc, StatePool &pool)
+        /// A class is never pruned because a tightening stopped short of its
+        /// shortest path: the paths beyond the bound are tightened again
+        /// first.
+        void tightenTheLongAgain(std::vector<ompl::geometric::PathGeometric> &paths, double kappaS,
+                                 double uvdResolution, const ompl::base::PlannerTerminationCondition &ptc,
+                                 StatePool &pool)
         {
             if (paths.empty())
                 return;
             const auto lengths = lengthsOf(paths);
             const double bound = kappaS * *std::min_element(lengths.begin(), lengths.end());
-            // The slack covers the rounding of the two ways a length is summed.
-            const double hopeless = bound * (1.0 + 1e-9);
             std::vector<std::size_t> beyond;
             for (std::size_t i = 0; i < paths.size(); ++i)
-                if (lengths[i] > bound && again.lowerBound(paths[i], uvdResolution) <= hopeless)
+                if (lengths[i] > bound)
                     beyond.push_back(i);
             std::vector<ompl::geometric::PathGeometric> beyondPaths;
             beyondPaths.reserve(beyond.size());
             for (const auto i : beyond)
                 appendMoved(beyondPaths, paths[i]);
-            auto shortened = again.shorten(beyondPaths, uvdResolution, ptc, pool);
-            // An interrupted shortening leaves the rest as they were.
+            auto tightened = tightenEach(beyondPaths, uvdResolution, ptc, pool);
+            // An interrupted tightening leaves the rest as they were.
             for (std::size_t k = 0; k < beyond.size(); ++k)
             {
-                swapStates(paths[beyond[k]], k < shortened.size() ? shortened[k] : beyondPaths[k]);
+                swapStates(paths[beyond[k]], k < tightened.size() ? tightened[k] : beyondPaths[k]);
                 pool.give(beyondPaths[k]);
             }
         }
@@ -352,6 +332,141 @@ namespace ctopprm
                     pool.give(paths[i]);
             paths.erase(paths.begin() + static_cast<std::ptrdiff_t>(kept), paths.end());
         }
+
+        /// Views of the paths \p paths points to, for an observer.
+        void observeViews(const std::vector<const ompl::geometric::PathGeometric *> &paths, StatePool &pool,
+                          const std::function<void(const std::vector<ompl::geometric::PathGeometric> &)> &observe)
+        {
+            if (!observe)
+                return;
+            SharedStatePaths views(pool);
+            views.paths().reserve(paths.size());
+            for (const auto *p : paths)
+                views.addView(*p);
+            observe(views.paths());
+        }
+
+        /// The first round: the steps of the second (filterPaths()) with a
+        /// pull in place of the tightening, the corner cut in place of the
+        /// second tightening (the paths it cannot bring back under \p bound
+        /// left as they are) and keepDistinct() asking the firstRoundWalks
+        /// nearest, \p observe shown the paths after each step. The pulls
+        /// share their states (pullEachSharing()) and only the classes kept
+        /// are copied: on the poles 21 of a solve's 322 pulls, on the
+        /// building 17 of 202 (docs/benchmarks.md, "Session 22"). Nothing
+        /// when \p ptc fires during the pulls.
+        std::optional<std::vector<ompl::geometric::PathGeometric>>
+        firstRound(const std::vector<ompl::geometric::PathGeometric> &raw, double bound, double uvdResolution,
+                   const ompl::base::PlannerTerminationCondition &ptc, PlannerStatistics &statistics, StatePool &pool,
+                   const std::function<void(PathStage, const std::vector<ompl::geometric::PathGeometric> &)> &observe)
+        {
+            SharedStatePaths pulled(pool);
+            pullEachSharing(raw, uvdResolution, ptc, pool, pulled);
+            const auto &pulls = pulled.paths();
+            if (ptc)
+                return std::nullopt;
+            const auto pullLengths = lengthsOf(pulls);
+            const auto twin = firstTwins(
+                pulls.size(), [&](std::size_t i) -> const auto & { return pulls[i]; }, pullLengths,
+                shortestFirst(pullLengths));
+            std::vector<std::size_t> distinct;
+            for (std::size_t i = 0; i < pulls.size(); ++i)
+                if (twin[i] == i)
+                    distinct.push_back(i);
+            // A class is never pruned because the pull stopped short of its
+            // shortest path: the paths beyond the bound have their corners
+            // cut first, but for those the cut cannot bring back under the
+            // bound (cutCornersLowerBound()), which the prune drops anyway.
+            double shortest = std::numeric_limits<double>::infinity();
+            for (const auto i : distinct)
+                shortest = std::min(shortest, pullLengths[i]);
+            const double cutBound = bound * shortest;
+            const double hopeless = cutBound * (1.0 + 1e-9);
+            SharedStatePaths beyond(pool);
+            beyond.paths().reserve(distinct.size());
+            std::vector<bool> isBeyond(pulls.size(), false);
+            for (const auto i : distinct)
+                if (pullLengths[i] > cutBound && cutCornersLowerBound(pulls[i], uvdResolution) <= hopeless)
+                {
+                    beyond.addView(pulls[i]);
+                    isBeyond[i] = true;
+                }
+            auto cut = cutCornersEach(beyond.paths(), uvdResolution, ptc, pool);
+            // Each distinct pull or its cut (an interrupted cut leaves the rest as they were).
+            std::vector<const ompl::geometric::PathGeometric *> shortened;
+            shortened.reserve(distinct.size());
+            std::size_t cuts = 0;
+            for (const auto i : distinct)
+            {
+                const bool wasCut = isBeyond[i] && cuts < cut.size();
+                shortened.push_back(wasCut ? &cut[cuts] : &pulls[i]);
+                cuts += isBeyond[i] ? 1 : 0;
+            }
+            observeViews(shortened, pool, [&](const auto &list) { observe(PathStage::shortened, list); });
+            std::vector<const ompl::geometric::PathGeometric *> pruned;
+            if (!shortened.empty())
+            {
+                std::vector<double> lengths;
+                lengths.reserve(shortened.size());
+                for (const auto *p : shortened)
+                    lengths.push_back(p->length());
+                const double longest = bound * *std::min_element(lengths.begin(), lengths.end());
+                for (std::size_t k = 0; k < shortened.size(); ++k)
+                    if (lengths[k] <= longest)
+                        pruned.push_back(shortened[k]);
+            }
+            observeViews(pruned, pool, [&](const auto &list) { observe(PathStage::pruned, list); });
+            // Candidates that view the pruned paths, emptied before they are destroyed.
+            std::vector<Candidate> candidates;
+            candidates.reserve(pruned.size());
+            struct Release
+            {
+                std::vector<Candidate> &candidates;
+                ~Release()
+                {
+                    for (auto &c : candidates)
+                        c.path.getStates().clear();
+                }
+            } release{candidates};
+            for (const auto *p : pruned)
+            {
+                candidates.push_back({ompl::geometric::PathGeometric(p->getSpaceInformation()), false, false});
+                viewStates(candidates.back().path, *p);
+            }
+            const auto keptIndices = distinctShortestFirst(candidates, firstRoundWalks, uvdResolution, ptc, statistics);
+            std::vector<ompl::geometric::PathGeometric> kept;
+            kept.reserve(keptIndices.size());
+            for (const auto k : keptIndices)
+            {
+                kept.emplace_back(candidates[k].path.getSpaceInformation());
+                pool.assign(kept.back(), candidates[k].path);
+            }
+            for (auto &p : cut)
+                pool.give(p);
+            return kept;
+        }
+
+        /// The second round (filterPaths()) on the first round's \p classes,
+        /// \p observe shown the paths after each step; nothing when \p ptc
+        /// fires before it ends.
+        std::optional<std::vector<ompl::geometric::PathGeometric>>
+        secondRound(const std::vector<ompl::geometric::PathGeometric> &classes, const FilterSettings &settings,
+                    const ompl::base::PlannerTerminationCondition &ptc, PlannerStatistics &statistics, StatePool &pool,
+                    const std::function<void(PathStage, const std::vector<ompl::geometric::PathGeometric> &)> &observe)
+        {
+            auto tightened = tightenEach(classes, settings.uvdResolution, ptc, pool);
+            if (ptc)
+                return std::nullopt;
+            dropTwins(tightened, pool);
+            tightenTheLongAgain(tightened, settings.kappaS, settings.uvdResolution, ptc, pool);
+            observe(PathStage::shortened, tightened);
+            pruneLong(tightened, settings.kappaS);
+            observe(PathStage::pruned, tightened);
+            auto kept = keepDistinct(std::move(tightened), settings.uvdResolution, ptc, statistics);
+            if (ptc)
+                return std::nullopt;
+            return kept;
+        }
     } // namespace
 
     void pruneLong(std::vector<ompl::geometric::PathGeometric> &paths, double kappaS)
@@ -423,51 +538,34 @@ namespace ctopprm
             if (observer)
                 observer(stage, round, list);
         };
-        std::vector<ompl::geometric::PathGeometric> distinct;
-        // Stopped early, the first round's classes: they were pruned with
-        // slack, so pruned again at kappa_s itself.
-        auto stoppedEarly = [&]() {
-            pruneLong(distinct, settings.kappaS);
-            return std::move(distinct);
-        };
-        const std::vector<ompl::geometric::PathGeometric> *input = &paths;
         StatePool pool(paths.empty() ? nullptr : paths.front().getSpaceInformation());
-        for (unsigned int round = 1; round <= 2; ++round)
-        {
-            // The first round pulls each raw path once: the classes it keeps
-            // are shortened again, and a second pull of every raw path cost a
-            // quarter of the building's filtering checks for the same classes
-            // (docs/benchmarks.md, "One pull"). The second round's paths are
-            // the classes returned: each is tightened. Before a prune, the first
-            // round cuts the corners of the paths beyond its bound (cheap: a
-            // corner against an obstacle costs one check, and most raw paths
-            // there are far beyond it) and the second tightens them again. On
-            // windows-1s-3-1s with its own kappa_s this keeps the third class
-            // in 98 runs of 100 instead of 66 (docs/benchmarks.md, "Cut
-            // corners").
-            const Shortening shorten = round > 1 ? tightenEach : pullEach;
-            const Reshortening again = round > 1 ? Reshortening{tightenEach, noLowerBound}
-                                                 : Reshortening{cutCornersEach, cutCornersLowerBound};
-            auto shortened = shorten(*input, settings.uvdResolution, ptc, pool);
-            if (ptc)
-                return stoppedEarly();
-            dropTwins(shortened, pool);
-            const double bound = round > 1 ? settings.kappaS : firstPruneSlack * settings.kappaS;
-            shortenTheLongAgain(shortened, bound, again, settings.uvdResolution, ptc, pool);
-            observe(PathStage::shortened, round, shortened);
-            pruneLong(shortened, bound);
-            observe(PathStage::pruned, round, shortened);
-            auto kept = keepDistinct(std::move(shortened), settings.uvdResolution, ptc, statistics,
-                                     round > 1 ? everyKept : firstRoundWalks);
-            // An interrupted second round may have lost classes the first one kept.
-            if (ptc && round > 1)
-                return stoppedEarly();
-            distinct = std::move(kept);
-            observe(PathStage::distinct, round, distinct);
-            input = &distinct;
-            if (ptc)
-                return stoppedEarly();
-        }
+        // The first round pulls each raw path once: the classes it keeps are
+        // shortened again, and a second pull of every raw path cost a quarter
+        // of the building's filtering checks for the same classes
+        // (docs/benchmarks.md, "One pull"). The second round's paths are the
+        // classes returned: each is tightened. Before a prune, the first
+        // round cuts the corners of the paths beyond its bound (cheap: a
+        // corner against an obstacle costs one check, and most raw paths
+        // there are far beyond it) and the second tightens them again. On
+        // windows-1s-3-1s with its own kappa_s this keeps the third class in
+        // 98 runs of 100 instead of 66 (docs/benchmarks.md, "Cut corners").
+        auto first = firstRound(paths, firstPruneSlack * settings.kappaS, settings.uvdResolution, ptc, statistics, pool,
+                                [&](PathStage stage, const auto &list) { observe(stage, 1, list); });
+        if (!first)
+            return {};
+        auto distinct = std::move(*first);
+        observe(PathStage::distinct, 1, distinct);
+        if (!ptc)
+            if (auto second = secondRound(distinct, settings, ptc, statistics, pool,
+                                          [&](PathStage stage, const auto &list) { observe(stage, 2, list); }))
+            {
+                observe(PathStage::distinct, 2, *second);
+                return std::move(*second);
+            }
+        // Stopped early, the first round's classes: they were pruned with
+        // slack, so pruned again at kappa_s itself (an interrupted second
+        // round may have lost classes the first one kept).
+        pruneLong(distinct, settings.kappaS);
         return distinct;
     }
 } // namespace ctopprm

@@ -30,7 +30,7 @@ namespace ctopprm
     /// (Algorithm 1, filterPaths): two rounds of shorten -> prune by kappa_s
     /// (the first by firstPruneSlack x kappa_s) -> keep the shortest path of
     /// each UVD class. Unlike the paper, the first round's shortening is one
-    /// forward pull (pullEach()), the second round tightens
+    /// forward pull (pullEachSharing()), the second round tightens
     /// (tightenPath()) the classes it returns, and a path the prune would
     /// drop has its corners cut (the first round) or is tightened again (the
     /// second) before it is judged. The first round only drops the copies of

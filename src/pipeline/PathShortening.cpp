@@ -5,10 +5,12 @@
 #include "pipeline/PassSharing.h"
 #include "pipeline/PathSampling.h"
 #include "pipeline/PeriodicCheck.h"
+#include "pipeline/SharedStatePaths.h"
 #include "pipeline/StatePool.h"
 
 #include <algorithm>
 #include <array>
+#include <exception>
 #include <map>
 #include <optional>
 #include <vector>
@@ -34,6 +36,71 @@ namespace ctopprm
 
         using EarlierPull = EarlierPrefix<PullTrace>;
 
+        /// How a pull writes its result's states: copies taken from the pool
+        /// (a path that owns its states), or, given \p shared, the states of
+        /// the paths it reads as they are and copies held by \p shared for
+        /// the states it makes.
+        class ResultStates
+        {
+        public:
+            ResultStates(StatePool &pool, SharedStatePaths *shared) : pool_(pool), shared_(shared) {}
+
+            /// Appends \p state, a scratch state of the pull's own.
+            void appendMade(ompl::geometric::PathGeometric &result, const ompl::base::State *state)
+            {
+                if (shared_)
+                    result.getStates().push_back(shared_->hold(state));
+                else
+                    pool_.append(result, state);
+            }
+            /// Appends \p state, a state of a path the pull reads (its input or an earlier result).
+            void appendRead(ompl::geometric::PathGeometric &result, const ompl::base::State *state)
+            {
+                if (shared_)
+                    result.getStates().push_back(const_cast<ompl::base::State *>(state));
+                else
+                    pool_.append(result, state);
+            }
+            /// Makes \p result a path through \p path's states.
+            void assign(ompl::geometric::PathGeometric &result, const ompl::geometric::PathGeometric &path)
+            {
+                if (shared_)
+                {
+                    result.getStates().clear();
+                    for (std::size_t i = 0; i < path.getStateCount(); ++i)
+                        appendRead(result, path.getState(static_cast<unsigned int>(i)));
+                }
+                else
+                    pool_.assign(result, path);
+            }
+
+            /// Empties a result that shares states when an exception leaves
+            /// the pull, so that its destructor frees none of them.
+            class Unwinding
+            {
+            public:
+                Unwinding(const ResultStates &states, ompl::geometric::PathGeometric &result)
+                    : shared_(states.shared_ != nullptr), result_(result), exceptions_(std::uncaught_exceptions())
+                {}
+                ~Unwinding()
+                {
+                    if (shared_ && std::uncaught_exceptions() > exceptions_)
+                        result_.getStates().clear();
+                }
+                Unwinding(const Unwinding &) = delete;
+                Unwinding &operator=(const Unwinding &) = delete;
+
+            private:
+                bool shared_;
+                ompl::geometric::PathGeometric &result_;
+                int exceptions_;
+            };
+
+        private:
+            StatePool &pool_;
+            SharedStatePaths *shared_;
+        };
+
         /// A fan is put to a HullValidator when it spans this many points
         /// past the reach: a certificate costs about as much as a few motion
         /// checks, and one that fails is spent.
@@ -52,14 +119,14 @@ namespace ctopprm
         /// Appends to \p result and \p trace what the earlier pull did from
         /// its anchor \p from on, for this pull's anchor at dense point \p anchor.
         void continueAsEarlier(const EarlierAnchors &earlier, const TraceEntry &from, std::size_t anchor,
-                               ompl::geometric::PathGeometric &result, PullTrace &trace, StatePool &pool)
+                               ompl::geometric::PathGeometric &result, PullTrace &trace, ResultStates &out)
         {
             const auto &anchors = earlier.traces[from.path]->anchors;
             const auto &done = earlier.results[from.path];
             const std::size_t kept = from.entry == 0 ? 1 : anchors[from.entry - 1].resultStates;
             const std::size_t have = result.getStateCount();
             for (std::size_t k = kept; k < done.getStateCount(); ++k)
-                pool.append(result, done.getState(static_cast<unsigned int>(k)));
+                out.appendRead(result, done.getState(static_cast<unsigned int>(k)));
             // Both paths end with the same dense points: indices shift by
             // where the anchor is on each.
             for (std::size_t e = from.entry; e < anchors.size(); ++e)
@@ -77,13 +144,14 @@ namespace ctopprm
         /// trace receives this pass's anchors.
         ompl::geometric::PathGeometric pull(const ompl::geometric::PathGeometric &path, double uvdResolution,
                                             const ompl::base::PlannerTerminationCondition &ptc, StatePool &pool,
-                                            const std::optional<EarlierPull> &earlier, PullTrace &trace,
-                                            const EarlierAnchors *later = nullptr)
+                                            ResultStates &out, const std::optional<EarlierPull> &earlier,
+                                            PullTrace &trace, const EarlierAnchors *later = nullptr)
         {
             const auto &si = path.getSpaceInformation();
             const DensePoints dense(path, uvdResolution);
             const std::size_t m = dense.size();
             ompl::geometric::PathGeometric result(si);
+            const ResultStates::Unwinding unwinding(out, result);
             if (m == 0)
                 return result;
             // A pull seldom keeps more states (or anchors) than it was given.
@@ -129,8 +197,8 @@ namespace ctopprm
                 }
             }
             for (std::size_t k = 0; k < replayedStates; ++k)
-                pool.append(result,
-                            earlier ? earlier->result.getState(static_cast<unsigned int>(k)) : path.getState(0));
+                out.appendRead(result,
+                               earlier ? earlier->result.getState(static_cast<unsigned int>(k)) : path.getState(0));
             dense.state(anchor, anchorState);
             // A motion check can be as cheap as the question to ptc.
             PeriodicCheck stop(ptc, 16);
@@ -145,7 +213,7 @@ namespace ctopprm
                     const auto found = later->places.find({later->nodes[vertex], anchor - dense.vertexPoint(vertex)});
                     if (found != later->places.end())
                     {
-                        continueAsEarlier(*later, found->second, anchor, result, trace, pool);
+                        continueAsEarlier(*later, found->second, anchor, result, trace, out);
                         break;
                     }
                 }
@@ -200,7 +268,7 @@ namespace ctopprm
                     // anchor but adds no zero-length motion.
                     dense.state(reach, next);
                     if (si->distance(anchorState, next) > 0)
-                        pool.append(result, next);
+                        out.appendMade(result, next);
                     trace.anchors.push_back({anchor, reach + 1, result.getStateCount()});
                     std::swap(anchorState, next);
                     anchor = reach;
@@ -209,7 +277,7 @@ namespace ctopprm
             trace.finished = complete;
             // One named result, so that it is not copied on return.
             if (!complete)
-                pool.assign(result, path);
+                out.assign(result, path);
             return result;
         }
 
@@ -217,7 +285,8 @@ namespace ctopprm
                                             const ompl::base::PlannerTerminationCondition &ptc, StatePool &pool)
         {
             PullTrace unused;
-            return pull(path, uvdResolution, ptc, pool, std::nullopt, unused);
+            ResultStates out(pool, nullptr);
+            return pull(path, uvdResolution, ptc, pool, out, std::nullopt, unused);
         }
 
         /// The result's states after each corner: a path that begins with
@@ -408,15 +477,14 @@ namespace ctopprm
         return result;
     }
 
-    std::vector<ompl::geometric::PathGeometric> pullEach(const std::vector<ompl::geometric::PathGeometric> &paths,
-                                                         double uvdResolution,
-                                                         const ompl::base::PlannerTerminationCondition &ptc,
-                                                         StatePool &pool)
+    void pullEachSharing(const std::vector<ompl::geometric::PathGeometric> &paths, double uvdResolution,
+                         const ompl::base::PlannerTerminationCondition &ptc, StatePool &pool, SharedStatePaths &results)
     {
-        return eachSharingWork<PullTrace, AnchorPlaces>(
+        ResultStates out(pool, &results);
+        eachSharingWork<PullTrace, AnchorPlaces>(
             paths, ptc,
             [&](const auto &path, const auto &earlier, PullTrace &trace, const EarlierAnchors &later) {
-                return pull(path, uvdResolution, ptc, pool, earlier, trace, &later);
+                return pull(path, uvdResolution, ptc, pool, out, earlier, trace, &later);
             },
             [&](const auto &path, std::size_t id, const auto &nodes, const PullTrace &trace, AnchorPlaces &places) {
                 // The first pull to set an anchor at a place keeps it.
@@ -427,7 +495,8 @@ namespace ctopprm
                     const std::size_t vertex = dense.vertexAt(at);
                     places.emplace(SuffixPlace{nodes[vertex], at - dense.vertexPoint(vertex)}, TraceEntry{id, e});
                 }
-            });
+            },
+            results.paths());
     }
 
     ompl::geometric::PathGeometric cutCorners(const ompl::geometric::PathGeometric &path, double uvdResolution,
@@ -477,7 +546,8 @@ namespace ctopprm
                                                                const ompl::base::PlannerTerminationCondition &ptc,
                                                                StatePool &pool)
     {
-        return eachSharingWork<CutTrace, CornerPlaces>(
+        std::vector<ompl::geometric::PathGeometric> results;
+        eachSharingWork<CutTrace, CornerPlaces>(
             paths, ptc,
             [&](const auto &path, const auto &earlier, CutTrace &trace, const EarlierCorners &later) {
                 return cut(path, uvdResolution, ptc, pool, earlier, trace, &later);
@@ -485,7 +555,9 @@ namespace ctopprm
             [](const auto &path, std::size_t id, const auto &nodes, const CutTrace &, CornerPlaces &places) {
                 for (std::size_t corner = 1; corner + 1 < path.getStateCount(); ++corner)
                     places.emplace(nodes[corner], TraceEntry{id, corner});
-            });
+            },
+            results);
+        return results;
     }
 
     ompl::geometric::PathGeometric tightenPath(const ompl::geometric::PathGeometric &path, double uvdResolution,

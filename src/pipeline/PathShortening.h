@@ -7,6 +7,7 @@
 
 namespace ctopprm
 {
+    class SharedStatePaths;
     class StatePool;
 
     /// Every function here takes the states of its results and scratch
@@ -37,17 +38,19 @@ namespace ctopprm
 
     /// The forward pass of shortenPath() alone on each path (half the
     /// checks, for paths that are shortened again later), the results in the
-    /// paths' order. A path that begins with some states of an earlier one
-    /// gets the anchors the two share without checking them again, and an
-    /// anchor at a point where an earlier pull had one, on a common suffix,
-    /// goes on as that pull did: each result is the one the pass alone gives
-    /// (on the poles and the building this left about an eighth of the pass's
-    /// checks; src/pipeline/PassSharing.h). Stops when \p ptc fires, with the
-    /// results of the paths before.
-    std::vector<ompl::geometric::PathGeometric> pullEach(const std::vector<ompl::geometric::PathGeometric> &paths,
-                                                         double uvdResolution,
-                                                         const ompl::base::PlannerTerminationCondition &ptc,
-                                                         StatePool &pool);
+    /// paths' order, appended to \p results (empty). A path that begins with
+    /// some states of an earlier one gets the anchors the two share without
+    /// checking them again, and an anchor at a point where an earlier pull
+    /// had one, on a common suffix, goes on as that pull did: each result is
+    /// the one the pass alone gives (on the poles and the building this left
+    /// about an eighth of the pass's checks; src/pipeline/PassSharing.h).
+    /// The results share their states: a state a result has in common with
+    /// \p paths or with an earlier result is that path's state, not a copy,
+    /// so \p paths must outlive \p results. Stops when \p ptc fires, with
+    /// the results of the paths before.
+    void pullEachSharing(const std::vector<ompl::geometric::PathGeometric> &paths, double uvdResolution,
+                         const ompl::base::PlannerTerminationCondition &ptc, StatePool &pool,
+                         SharedStatePaths &results);
 
     /// Cuts each interior corner of \p path as deep as a free sweep allows:
     /// the chord joining the points at fraction s of the corner's two
@@ -87,7 +90,7 @@ namespace ctopprm
 
     /// cutCorners() on each path, sharing the cuts of common prefixes, and
     /// of common suffixes from a corner with the same state kept before it,
-    /// as pullEach() shares anchors.
+    /// as pullEachSharing() shares anchors.
     std::vector<ompl::geometric::PathGeometric> cutCornersEach(const std::vector<ompl::geometric::PathGeometric> &paths,
                                                                double uvdResolution,
                                                                const ompl::base::PlannerTerminationCondition &ptc,

@@ -1,11 +1,15 @@
 #include "pipeline/PathFiltering.h"
 
 #include "TestWorlds.h"
+#include "pipeline/CheckCounts.h"
 #include "pipeline/Deformation.h"
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <stdexcept>
 
 using namespace ctopprm;
 
@@ -206,6 +210,38 @@ TEST(PathFiltering, ReturnsDistinctSortedShortenedPathsWithinKappaS)
         EXPECT_TRUE(p.check());
         EXPECT_EQ(test::xy(p.getState(0)), std::make_pair(1.0, 3.0));
         EXPECT_EQ(test::xy(p.getState(static_cast<unsigned int>(p.getStateCount() - 1))), std::make_pair(7.0, 3.0));
+    }
+}
+
+TEST(PathFiltering, AValidatorsExceptionLeavesTheRawPathsWhole)
+{
+    // The first round's pulls share their states with the raw paths and with
+    // each other: under AddressSanitizer a path freeing one it shares, as
+    // the exception unwinds, is a double free; here the raw paths read
+    // afterwards must be whole. The limits reach every step of both rounds.
+    const auto si = world();
+    const std::vector<ompl::geometric::PathGeometric> raw{
+        test::polyline(si, {{1, 3}, {1, 5.5}, {7, 5.5}, {7, 3}}),
+        test::polyline(si, {{1, 3}, {1.5, 0.5}, {6.5, 0.5}, {7, 3}}),
+        test::polyline(si, {{1, 3}, {1.5, 1}, {4, 0.2}, {6.5, 1}, {7, 3}}),
+        test::polyline(si, {{1, 3}, {1, 5.5}, {7, 5.5}, {7, 0.5}, {1, 0.5}, {1, 2}, {6.5, 2}, {7, 3}})};
+    std::vector<double> lengths;
+    for (const auto &p : raw)
+        lengths.push_back(p.length());
+    PlannerStatistics statistics;
+    const auto motions = [&] {
+        const auto before = threadCheckCounts().motions;
+        filterPaths(raw, filter(1.5, 0.05), never, statistics);
+        return static_cast<int>(threadCheckCounts().motions - before);
+    }();
+    ASSERT_GT(motions, 20);
+    for (int limit = 1; limit <= motions; limit += std::max(1, motions / 16))
+    {
+        SCOPED_TRACE(limit);
+        si->setMotionValidator(std::make_shared<test::ThrowingMotionValidator>(si, limit));
+        EXPECT_THROW(filterPaths(raw, filter(1.5, 0.05), never, statistics), std::runtime_error);
+        for (std::size_t i = 0; i < raw.size(); ++i)
+            EXPECT_EQ(raw[i].length(), lengths[i]);
     }
 }
 

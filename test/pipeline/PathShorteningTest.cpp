@@ -3,6 +3,7 @@
 #include "TestWorlds.h"
 #include "pipeline/CheckCounts.h"
 #include "pipeline/Deformation.h"
+#include "pipeline/SharedStatePaths.h"
 #include "pipeline/StatePool.h"
 
 #include <ompl/base/DiscreteMotionValidator.h>
@@ -14,6 +15,7 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <stdexcept>
 #include <vector>
 
 using namespace ctopprm;
@@ -191,6 +193,16 @@ namespace
         work();
         return threadCheckCounts().motions - before;
     }
+
+    /// pullEachSharing()'s results at Delta d = 0.05, copied out (each copy owns its states).
+    std::vector<ompl::geometric::PathGeometric> pulledCopies(const std::vector<ompl::geometric::PathGeometric> &paths,
+                                                             const ompl::base::PlannerTerminationCondition &ptc,
+                                                             StatePool &pool)
+    {
+        SharedStatePaths results(pool);
+        pullEachSharing(paths, 0.05, ptc, pool, results);
+        return results.paths();
+    }
 } // namespace
 
 TEST(PathShortening, PullsEachPathAsAloneWithFewerChecksOnCommonPrefixes)
@@ -203,10 +215,10 @@ TEST(PathShortening, PullsEachPathAsAloneWithFewerChecksOnCommonPrefixes)
     std::vector<ompl::geometric::PathGeometric> alone;
     const auto aloneChecks = motionsOf([&] {
         for (const auto &p : paths)
-            alone.push_back(pullEach({p}, 0.05, never, pool).front());
+            alone.push_back(pulledCopies({p}, never, pool).front());
     });
     std::vector<ompl::geometric::PathGeometric> together;
-    const auto togetherChecks = motionsOf([&] { together = pullEach(paths, 0.05, never, pool); });
+    const auto togetherChecks = motionsOf([&] { together = pulledCopies(paths, never, pool); });
     ASSERT_EQ(together.size(), paths.size());
     for (std::size_t i = 0; i < paths.size(); ++i)
     {
@@ -247,8 +259,58 @@ TEST(PathShortening, PullsNoMorePathsOnceStopped)
     const auto si = test::planarWorld(5, 4, {{1.5, 2.6, 3.5, 3.2}, {1.5, 0.8, 3.5, 1.4}});
     StatePool pool(si);
     const auto stopped = ompl::base::PlannerTerminationCondition([] { return true; });
-    EXPECT_TRUE(pullEach(pathsWithCommonPrefixes(si), 0.05, stopped, pool).empty());
+    EXPECT_TRUE(pulledCopies(pathsWithCommonPrefixes(si), stopped, pool).empty());
     EXPECT_TRUE(cutCornersEach(pathsWithCommonPrefixes(si), 0.05, stopped, pool).empty());
+}
+
+TEST(PathShortening, SharedPullsHoldEachStateTheyHaveInCommonOnce)
+{
+    const auto si = test::planarWorld(5, 4, {{1.5, 2.6, 3.5, 3.2}, {1.5, 0.8, 3.5, 1.4}}, 0.001);
+    StatePool pool(si);
+    const auto paths = pathsWithCommonPrefixes(si);
+    SharedStatePaths results(pool);
+    pullEachSharing(paths, 0.05, never, pool, results);
+    const auto &pulled = results.paths();
+    ASSERT_EQ(pulled.size(), paths.size());
+    // The first and third paths begin no other: their results start at
+    // their own first states, not copies.
+    EXPECT_EQ(pulled[0].getState(0), paths[0].getState(0));
+    EXPECT_EQ(pulled[2].getState(0), paths[2].getState(0));
+    // The second and fourth begin as the one before: their pulls replay
+    // that one's result on their common points, the same states: its start
+    // and, where the first anchor's reach ends among three common points
+    // (the second path), the state it reached.
+    EXPECT_EQ(pulled[3].getState(0), pulled[2].getState(0));
+    EXPECT_EQ(pulled[1].getState(0), pulled[0].getState(0));
+    ASSERT_GE(pulled[0].getStateCount(), 2u);
+    ASSERT_GE(pulled[1].getStateCount(), 2u);
+    EXPECT_EQ(pulled[1].getState(1), pulled[0].getState(1));
+}
+
+TEST(PathShortening, ASharedPullLeftByAnExceptionFreesNoStateItShares)
+{
+    // Under AddressSanitizer a result freeing the states it shares is a
+    // double free; here the paths read afterwards must be whole.
+    const auto si = test::planarWorld(5, 4, {{1.5, 2.6, 3.5, 3.2}, {1.5, 0.8, 3.5, 1.4}}, 0.001);
+    const auto paths = pathsWithCommonPrefixes(si);
+    const auto lengths = [&] {
+        std::vector<double> result;
+        for (const auto &p : paths)
+            result.push_back(p.length());
+        return result;
+    }();
+    for (const int limit : {1, 5, 20, 60})
+    {
+        SCOPED_TRACE(limit);
+        si->setMotionValidator(std::make_shared<test::ThrowingMotionValidator>(si, limit));
+        StatePool pool(si);
+        {
+            SharedStatePaths results(pool);
+            EXPECT_THROW(pullEachSharing(paths, 0.05, never, pool, results), std::runtime_error);
+        }
+        for (std::size_t i = 0; i < paths.size(); ++i)
+            EXPECT_EQ(paths[i].length(), lengths[i]);
+    }
 }
 
 //  y
@@ -271,10 +333,10 @@ TEST(PathShortening, PullGoesOnAsAnEarlierOneFromAnAnchorOnACommonSuffix)
     std::vector<ompl::geometric::PathGeometric> alone;
     const auto aloneChecks = motionsOf([&] {
         for (const auto &p : paths)
-            alone.push_back(pullEach({p}, 0.05, never, pool).front());
+            alone.push_back(pulledCopies({p}, never, pool).front());
     });
     std::vector<ompl::geometric::PathGeometric> together;
-    const auto togetherChecks = motionsOf([&] { together = pullEach(paths, 0.05, never, pool); });
+    const auto togetherChecks = motionsOf([&] { together = pulledCopies(paths, never, pool); });
     ASSERT_EQ(together.size(), 2u);
     for (std::size_t i = 0; i < paths.size(); ++i)
     {
