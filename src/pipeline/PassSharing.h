@@ -1,6 +1,5 @@
 #pragma once
 
-#include "pipeline/PathMoves.h"
 #include "pipeline/PrefixTree.h"
 
 #include <ompl/base/PlannerTerminationCondition.h>
@@ -49,12 +48,13 @@ namespace ctopprm
         const std::vector<ompl::geometric::PathGeometric> &results;
     };
 
-    /// Runs \p pass(path, earlierPrefix, trace, earlierSuffixes) over each
-    /// of \p paths in order, each result appended to \p results (empty,
-    /// the caller's, so that views among them are the caller's to release
-    /// whatever happens); after a finished pass (trace.finished) \p
-    /// record(path, id, nodes, trace, places) adds its points to the places.
-    /// Stops when \p ptc fires, with the results of the paths before.
+    /// Runs \p pass(path, earlierPrefix, trace, earlierSuffixes, result) over
+    /// each of \p paths in order, each writing its result into an empty path
+    /// appended to \p results (empty, the caller's: views among the results
+    /// are the caller's to release, whatever happens, and none is ever
+    /// copied); after a finished pass (trace.finished) \p record(path, id,
+    /// nodes, trace, places) adds its points to the places. Stops when \p
+    /// ptc fires, with the results of the paths before.
     template <typename Trace, typename Places, typename Pass, typename Record>
     void eachSharingWork(const std::vector<ompl::geometric::PathGeometric> &paths,
                          const ompl::base::PlannerTerminationCondition &ptc, Pass &&pass, Record &&record,
@@ -76,9 +76,9 @@ namespace ctopprm
                 earlier.emplace(EarlierPrefix<Trace>{*traces[match->path], results[match->path], match->states});
             const auto nodes = suffixes.addSuffixes(path, i);
             const EarlierSuffixes<Trace, Places> later{nodes, places, traces, results};
+            results.emplace_back(path.getSpaceInformation());
             Trace trace;
-            auto result = pass(path, earlier, trace, later);
-            appendMoved(results, result);
+            pass(path, earlier, trace, later, results.back());
             traces.emplace_back();
             if (!trace.finished)
                 continue;

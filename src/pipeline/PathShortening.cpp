@@ -3,6 +3,7 @@
 #include "pipeline/CheckCounts.h"
 #include "pipeline/Halving.h"
 #include "pipeline/PassSharing.h"
+#include "pipeline/PathMoves.h"
 #include "pipeline/PathSampling.h"
 #include "pipeline/PeriodicCheck.h"
 #include "pipeline/SharedStatePaths.h"
@@ -10,7 +11,6 @@
 
 #include <algorithm>
 #include <array>
-#include <exception>
 #include <map>
 #include <optional>
 #include <vector>
@@ -74,28 +74,6 @@ namespace ctopprm
                     pool_.assign(result, path);
             }
 
-            /// Empties a result that shares states when an exception leaves
-            /// the pull, so that its destructor frees none of them.
-            class Unwinding
-            {
-            public:
-                Unwinding(const ResultStates &states, ompl::geometric::PathGeometric &result)
-                    : shared_(states.shared_ != nullptr), result_(result), exceptions_(std::uncaught_exceptions())
-                {}
-                ~Unwinding()
-                {
-                    if (shared_ && std::uncaught_exceptions() > exceptions_)
-                        result_.getStates().clear();
-                }
-                Unwinding(const Unwinding &) = delete;
-                Unwinding &operator=(const Unwinding &) = delete;
-
-            private:
-                bool shared_;
-                ompl::geometric::PathGeometric &result_;
-                int exceptions_;
-            };
-
         private:
             StatePool &pool_;
             SharedStatePaths *shared_;
@@ -142,18 +120,16 @@ namespace ctopprm
         /// it shares are copied, not checked again; with \p later, an anchor
         /// at the place of an earlier pull's goes on as that pull did; \p
         /// trace receives this pass's anchors.
-        ompl::geometric::PathGeometric pull(const ompl::geometric::PathGeometric &path, double uvdResolution,
-                                            const ompl::base::PlannerTerminationCondition &ptc, StatePool &pool,
-                                            ResultStates &out, const std::optional<EarlierPull> &earlier,
-                                            PullTrace &trace, const EarlierAnchors *later = nullptr)
+        void pull(const ompl::geometric::PathGeometric &path, double uvdResolution,
+                  const ompl::base::PlannerTerminationCondition &ptc, StatePool &pool, ResultStates &out,
+                  const std::optional<EarlierPull> &earlier, PullTrace &trace, const EarlierAnchors *later,
+                  ompl::geometric::PathGeometric &result)
         {
             const auto &si = path.getSpaceInformation();
             const DensePoints dense(path, uvdResolution);
             const std::size_t m = dense.size();
-            ompl::geometric::PathGeometric result(si);
-            const ResultStates::Unwinding unwinding(out, result);
             if (m == 0)
-                return result;
+                return;
             // A pull seldom keeps more states (or anchors) than it was given.
             result.getStates().reserve(path.getStateCount());
             trace.anchors.reserve(path.getStateCount());
@@ -275,10 +251,8 @@ namespace ctopprm
                 }
             }
             trace.finished = complete;
-            // One named result, so that it is not copied on return.
             if (!complete)
                 out.assign(result, path);
-            return result;
         }
 
         ompl::geometric::PathGeometric pull(const ompl::geometric::PathGeometric &path, double uvdResolution,
@@ -286,7 +260,9 @@ namespace ctopprm
         {
             PullTrace unused;
             ResultStates out(pool, nullptr);
-            return pull(path, uvdResolution, ptc, pool, out, std::nullopt, unused);
+            ompl::geometric::PathGeometric result(path.getSpaceInformation());
+            pull(path, uvdResolution, ptc, pool, out, std::nullopt, unused, nullptr, result);
+            return result;
         }
 
         /// The result's states after each corner: a path that begins with
@@ -483,8 +459,9 @@ namespace ctopprm
         ResultStates out(pool, &results);
         eachSharingWork<PullTrace, AnchorPlaces>(
             paths, ptc,
-            [&](const auto &path, const auto &earlier, PullTrace &trace, const EarlierAnchors &later) {
-                return pull(path, uvdResolution, ptc, pool, out, earlier, trace, &later);
+            [&](const auto &path, const auto &earlier, PullTrace &trace, const EarlierAnchors &later,
+                ompl::geometric::PathGeometric &result) {
+                pull(path, uvdResolution, ptc, pool, out, earlier, trace, &later, result);
             },
             [&](const auto &path, std::size_t id, const auto &nodes, const PullTrace &trace, AnchorPlaces &places) {
                 // The first pull to set an anchor at a place keeps it.
@@ -549,8 +526,10 @@ namespace ctopprm
         std::vector<ompl::geometric::PathGeometric> results;
         eachSharingWork<CutTrace, CornerPlaces>(
             paths, ptc,
-            [&](const auto &path, const auto &earlier, CutTrace &trace, const EarlierCorners &later) {
-                return cut(path, uvdResolution, ptc, pool, earlier, trace, &later);
+            [&](const auto &path, const auto &earlier, CutTrace &trace, const EarlierCorners &later,
+                ompl::geometric::PathGeometric &result) {
+                auto corners = cut(path, uvdResolution, ptc, pool, earlier, trace, &later);
+                swapStates(result, corners);
             },
             [](const auto &path, std::size_t id, const auto &nodes, const CutTrace &, CornerPlaces &places) {
                 for (std::size_t corner = 1; corner + 1 < path.getStateCount(); ++corner)
