@@ -2,6 +2,8 @@
 // the log must be one that Debian's ompl_benchmark_statistics turns into
 // the SQLite database Planner Arena reads.
 
+#include "TestDirectory.h"
+
 #include <ctopprm/CTopPRM.h>
 #include <ctopprm/PlannerRegistry.h>
 #include <ctopprm/scene/SceneLoader.h>
@@ -32,7 +34,7 @@ TEST(Benchmark, CTopPRMNextToPRMInOMPLsBenchmarkMakesAPlannerArenaDatabase)
     ompl::tools::Benchmark::Request request(0.5, 4096.0, 2, 0.05, false, false, false);
     benchmark.benchmark(request);
 
-    const auto dir = fs::temp_directory_path() / "ctopprm-benchmark-test";
+    const auto dir = ctopprm::test::testDirectory("ctopprm-benchmark-test");
     fs::remove_all(dir);
     fs::create_directories(dir);
     const auto log = dir / "windows.log";

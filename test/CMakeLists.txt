@@ -51,7 +51,7 @@ add_executable(ctopprm_scene_tests
   scene/ComparisonPlannersTest.cpp
   scene/ExpectedPathsTest.cpp
   BenchmarkTest.cpp)
-target_include_directories(ctopprm_scene_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(ctopprm_scene_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(ctopprm_scene_tests PRIVATE CTOPPRM_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
   CTOPPRM_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(ctopprm_scene_tests PRIVATE ctopprm_scene GTest::gtest_main)
@@ -62,6 +62,7 @@ if(CTOPPRM_BUILD_CLI)
   add_executable(ctopprm_cli_tests cli/CommandLineTest.cpp)
   target_compile_definitions(ctopprm_cli_tests PRIVATE
     CTOPPRM_CLI="$<TARGET_FILE:ctopprm_cli>" CTOPPRM_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
+  target_include_directories(ctopprm_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(ctopprm_cli_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
   add_dependencies(ctopprm_cli_tests ctopprm_cli)
   gtest_discover_tests(ctopprm_cli_tests DISCOVERY_TIMEOUT 60)
@@ -75,6 +76,7 @@ if(CTOPPRM_BUILD_CLI)
   add_executable(ctopprm_html_tests cli/HtmlViewTest.cpp)
   target_compile_definitions(ctopprm_html_tests PRIVATE CTOPPRM_CLI="$<TARGET_FILE:ctopprm_cli>"
     CTOPPRM_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes" CTOPPRM_CHROMIUM="${CTOPPRM_CHROMIUM}")
+  target_include_directories(ctopprm_html_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(ctopprm_html_tests PRIVATE nlohmann_json::nlohmann_json PNG::PNG GTest::gtest_main)
   add_dependencies(ctopprm_html_tests ctopprm_cli)
   gtest_discover_tests(ctopprm_html_tests DISCOVERY_TIMEOUT 60)

@@ -1,6 +1,7 @@
 // The ctopprm command line, run as a user runs it.
 
 #include "RunCommand.h"
+#include "TestDirectory.h"
 
 #include <nlohmann/json.hpp>
 
@@ -22,8 +23,8 @@ namespace
     protected:
         void SetUp() override
         {
-            dir_ = fs::temp_directory_path() /
-                   ("ctopprm-cli-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+            dir_ = ctopprm::test::testDirectory(
+                "ctopprm-cli-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
             fs::remove_all(dir_);
             fs::create_directories(dir_);
         }

@@ -2,6 +2,7 @@
 // (software WebGL), and its screenshot must show every path's colour.
 
 #include "RunCommand.h"
+#include "TestDirectory.h"
 
 #include <nlohmann/json.hpp>
 
@@ -67,7 +68,7 @@ namespace
         {
             if (std::string(CTOPPRM_CHROMIUM).empty())
                 GTEST_SKIP() << "chromium is not installed (scripts/install-deps.sh installs it)";
-            dir_ = fs::temp_directory_path() / ("ctopprm-html-" + std::string(GetParam()));
+            dir_ = ctopprm::test::testDirectory("ctopprm-html-" + std::string(GetParam()));
             fs::remove_all(dir_);
             fs::create_directories(dir_);
         }

@@ -1,5 +1,7 @@
 #include <ctopprm/scene/SceneLoader.h>
 
+#include "TestDirectory.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -166,7 +168,7 @@ TEST(SceneLoader, EachBadInputNamesFileLineKeyAndProblem)
 
 TEST(SceneLoader, ReadsMeshesRelativeToTheSceneFile)
 {
-    const auto dir = std::filesystem::temp_directory_path() / "ctopprm-scene-loader-test";
+    const auto dir = ctopprm::test::testDirectory("ctopprm-scene-loader-test");
     std::filesystem::create_directories(dir / "meshes");
     std::ofstream(dir / "meshes" / "tri.obj")
         << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\nf 1 2 4\nf 1 3 4\nf 2 3 4\n";
@@ -213,7 +215,7 @@ queries:
 // validation now refuses the file first.
 TEST(SceneLoader, RefusesAMalformedMeshFileInOneLine)
 {
-    const auto dir = std::filesystem::temp_directory_path() / "ctopprm-malformed-mesh-test";
+    const auto dir = ctopprm::test::testDirectory("ctopprm-malformed-mesh-test");
     std::filesystem::create_directories(dir);
     {
         std::ofstream off(dir / "bad.off", std::ios::binary);
