@@ -27,6 +27,12 @@ namespace ctopprm
             return lengths;
         }
 
+        /// The longest path a prune by \p kappaS keeps of paths of \p lengths (not empty).
+        double pruneBound(const std::vector<double> &lengths, double kappaS)
+        {
+            return kappaS * *std::min_element(lengths.begin(), lengths.end());
+        }
+
         /// The indices of paths of \p lengths, shortest first (ties in their order).
         std::vector<std::size_t> shortestFirst(const std::vector<double> &lengths)
         {
@@ -61,7 +67,7 @@ namespace ctopprm
             if (paths.empty())
                 return;
             const auto lengths = lengthsOf(paths);
-            const double bound = kappaS * *std::min_element(lengths.begin(), lengths.end());
+            const double bound = pruneBound(lengths, kappaS);
             std::vector<std::size_t> beyond;
             for (std::size_t i = 0; i < paths.size(); ++i)
                 if (lengths[i] > bound)
@@ -370,17 +376,24 @@ namespace ctopprm
                 pulls.size(), [&](std::size_t i) -> const auto & { return pulls[i]; }, pullLengths,
                 shortestFirst(pullLengths));
             std::vector<std::size_t> distinct;
+            std::vector<double> lengths; ///< of the distinct pulls, then of their cuts
             for (std::size_t i = 0; i < pulls.size(); ++i)
                 if (twin[i] == i)
+                {
                     distinct.push_back(i);
+                    lengths.push_back(pullLengths[i]);
+                }
+            if (distinct.empty())
+            {
+                observe(PathStage::shortened, {});
+                observe(PathStage::pruned, {});
+                return std::vector<ompl::geometric::PathGeometric>{};
+            }
             // A class is never pruned because the pull stopped short of its
             // shortest path: the paths beyond the bound have their corners
             // cut first, but for those the cut cannot bring back under the
             // bound (cutCornersLowerBound()), which the prune drops anyway.
-            double shortest = std::numeric_limits<double>::infinity();
-            for (const auto i : distinct)
-                shortest = std::min(shortest, pullLengths[i]);
-            const double cutBound = bound * shortest;
+            const double cutBound = pruneBound(lengths, bound);
             const double hopeless = cutBound * (1.0 + 1e-9);
             SharedStatePaths beyond(pool);
             beyond.paths().reserve(distinct.size());
@@ -396,25 +409,21 @@ namespace ctopprm
             std::vector<const ompl::geometric::PathGeometric *> shortened;
             shortened.reserve(distinct.size());
             std::size_t cuts = 0;
-            for (const auto i : distinct)
+            for (std::size_t k = 0; k < distinct.size(); ++k)
             {
+                const std::size_t i = distinct[k];
                 const bool wasCut = isBeyond[i] && cuts < cut.size();
                 shortened.push_back(wasCut ? &cut[cuts] : &pulls[i]);
+                if (wasCut)
+                    lengths[k] = cut[cuts].length();
                 cuts += isBeyond[i] ? 1 : 0;
             }
             observeViews(shortened, pool, [&](const auto &list) { observe(PathStage::shortened, list); });
             std::vector<const ompl::geometric::PathGeometric *> pruned;
-            if (!shortened.empty())
-            {
-                std::vector<double> lengths;
-                lengths.reserve(shortened.size());
-                for (const auto *p : shortened)
-                    lengths.push_back(p->length());
-                const double longest = bound * *std::min_element(lengths.begin(), lengths.end());
-                for (std::size_t k = 0; k < shortened.size(); ++k)
-                    if (lengths[k] <= longest)
-                        pruned.push_back(shortened[k]);
-            }
+            const double longest = pruneBound(lengths, bound);
+            for (std::size_t k = 0; k < shortened.size(); ++k)
+                if (lengths[k] <= longest)
+                    pruned.push_back(shortened[k]);
             observeViews(pruned, pool, [&](const auto &list) { observe(PathStage::pruned, list); });
             // Candidates that view the pruned paths, emptied before they are destroyed.
             std::vector<Candidate> candidates;
@@ -474,10 +483,10 @@ namespace ctopprm
         if (paths.empty())
             return;
         const auto lengths = lengthsOf(paths);
-        const double shortest = *std::min_element(lengths.begin(), lengths.end());
+        const double longest = pruneBound(lengths, kappaS);
         std::size_t kept = 0;
         for (std::size_t i = 0; i < paths.size(); ++i)
-            if (lengths[i] <= kappaS * shortest)
+            if (lengths[i] <= longest)
                 swapStates(paths[kept++], paths[i]);
         paths.erase(paths.begin() + static_cast<std::ptrdiff_t>(kept), paths.end());
     }

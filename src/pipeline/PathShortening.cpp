@@ -67,8 +67,7 @@ namespace ctopprm
                 if (shared_)
                 {
                     result.getStates().clear();
-                    for (std::size_t i = 0; i < path.getStateCount(); ++i)
-                        appendRead(result, path.getState(static_cast<unsigned int>(i)));
+                    viewStates(result, path);
                 }
                 else
                     pool_.assign(result, path);
