@@ -141,16 +141,49 @@ namespace ctopprm
                 samples.state(k, states[k]);
         }
 
-        /// The sum of the distances between two profiles' states at equal fractions.
+        /// The sum of the distances between two profiles' states at equal
+        /// fractions, or a part of it past \p beyond: the sum is then past
+        /// it too (every term is at least 0).
         double profileDistance(const ompl::geometric::PathGeometric &a, const ompl::geometric::PathGeometric &b,
-                               const StateDistance &distance)
+                               const StateDistance &distance, double beyond)
         {
             if (a.getStateCount() != b.getStateCount())
                 return std::numeric_limits<double>::infinity();
             double sum = 0.0;
-            for (unsigned int k = 0; k < a.getStateCount(); ++k)
+            for (unsigned int k = 0; k < a.getStateCount() && !(sum > beyond); ++k)
                 sum += distance(a.getState(k), b.getState(k));
             return sum;
+        }
+
+        /// Into \p nearest (emptied first), (profile distance, index) of the
+        /// \p count kept paths nearest \p profile, nearest first, ties by
+        /// index; kept path k is left out when \p leftOut(k). A sum is
+        /// stopped once it is past the count-th nearest found so far: most
+        /// of the kept paths are far from a candidate, and the sums were a
+        /// twentieth of the poles' filtering.
+        template <typename LeftOut>
+        void nearestProfiles(const ompl::geometric::PathGeometric &profile,
+                             const std::vector<ompl::geometric::PathGeometric> &keptProfiles, std::size_t count,
+                             const LeftOut &leftOut, const StateDistance &distance,
+                             std::vector<std::pair<double, std::size_t>> &nearest)
+        {
+            nearest.clear();
+            if (count == 0)
+                return;
+            for (std::size_t k = 0; k < keptProfiles.size(); ++k)
+            {
+                if (leftOut(k))
+                    continue;
+                const bool full = nearest.size() == count;
+                const double beyond = full ? nearest.back().first : std::numeric_limits<double>::infinity();
+                const std::pair<double, std::size_t> entry{profileDistance(profile, keptProfiles[k], distance, beyond),
+                                                           k};
+                if (full && !(entry < nearest.back()))
+                    continue;
+                if (full)
+                    nearest.pop_back();
+                nearest.insert(std::upper_bound(nearest.begin(), nearest.end(), entry), entry);
+            }
         }
 
         /// Whether two paths have the same states, byte for byte in the
@@ -278,14 +311,11 @@ namespace ctopprm
                         distance.emplace(*candidate.path.getSpaceInformation());
                     }
                     writeProfile(candidate.path, *profile);
-                    nearest.clear();
-                    for (std::size_t k = 0; k < kept.size(); ++k)
-                        if (!(candidate.earlier && candidates[kept[k]].earlier))
-                            nearest.emplace_back(profileDistance(*profile, keptProfiles[k], *distance), k);
-                    const auto asked =
-                        nearest.begin() + static_cast<std::ptrdiff_t>(std::min(walkNearest, nearest.size()));
-                    std::partial_sort(nearest.begin(), asked, nearest.end());
-                    for (auto tried = nearest.begin(); tried != asked; ++tried)
+                    nearestProfiles(
+                        *profile, keptProfiles, walkNearest,
+                        [&](std::size_t k) { return candidate.earlier && candidates[kept[k]].earlier; }, *distance,
+                        nearest);
+                    for (auto tried = nearest.begin(); tried != nearest.end(); ++tried)
                     {
                         const std::size_t k = tried->second;
                         const auto deformable =
