@@ -166,21 +166,35 @@ namespace ctopprm
 
     namespace
     {
-        /// \p from, its parent, ... up to its centroid.
-        std::vector<Vertex> towardsCentroid(const Clustering &c, Vertex from)
+        /// The vertices of the tree path from \p v up to its centroid, both counted.
+        std::size_t chainLength(const Clustering &c, Vertex v)
         {
-            std::vector<Vertex> chain{from};
-            while (c.parent[chain.back()] != chain.back())
-                chain.push_back(c.parent[chain.back()]);
-            return chain;
+            std::size_t length = 1;
+            for (; c.parent[v] != v; v = c.parent[v])
+                ++length;
+            return length;
         }
 
-        /// \p v's centroid, ..., its parent, \p v.
-        std::vector<Vertex> fromCentroid(const Clustering &c, Vertex v)
+        /// Appends \p v's centroid, ..., its parent, \p v to \p path. The
+        /// chains are sized first: grown a vertex at a time, they were a
+        /// tenth of a poles solve's allocations.
+        void appendFromCentroid(const Clustering &c, Vertex v, std::vector<Vertex> &path)
         {
-            auto chain = towardsCentroid(c, v);
-            std::reverse(chain.begin(), chain.end());
-            return chain;
+            path.resize(path.size() + chainLength(c, v));
+            for (auto at = path.end();; v = c.parent[v])
+            {
+                *--at = v;
+                if (c.parent[v] == v)
+                    break;
+            }
+        }
+
+        /// Appends \p v, its parent, ... up to its centroid to \p path.
+        void appendTowardsCentroid(const Clustering &c, Vertex v, std::vector<Vertex> &path)
+        {
+            path.push_back(v);
+            for (; c.parent[v] != v; path.push_back(v))
+                v = c.parent[v];
         }
 
         /// The last vertex the tree paths from the centroid to \p u and to \p v share.
@@ -276,16 +290,21 @@ namespace ctopprm
 
     std::pair<std::vector<Vertex>, std::vector<Vertex>> cyclePaths(const Clustering &c, const ClusterCycle &cycle)
     {
-        auto throughU = fromCentroid(c, cycle.u);
+        std::vector<Vertex> throughU;
+        throughU.reserve(chainLength(c, cycle.u) + 1);
+        appendFromCentroid(c, cycle.u, throughU);
         throughU.push_back(cycle.v);
-        return {std::move(throughU), fromCentroid(c, cycle.v)};
+        std::vector<Vertex> throughV;
+        appendFromCentroid(c, cycle.v, throughV);
+        return {std::move(throughU), std::move(throughV)};
     }
 
     std::vector<Vertex> bridgePath(const Clustering &c, const ClusterBridge &bridge)
     {
-        std::vector<Vertex> path = fromCentroid(c, bridge.u);
-        const auto rest = towardsCentroid(c, bridge.v);
-        path.insert(path.end(), rest.begin(), rest.end());
+        std::vector<Vertex> path;
+        path.reserve(chainLength(c, bridge.u) + chainLength(c, bridge.v));
+        appendFromCentroid(c, bridge.u, path);
+        appendTowardsCentroid(c, bridge.v, path);
         return path;
     }
 } // namespace ctopprm
