@@ -13,7 +13,7 @@ namespace ctopprm
         /// \p v, searched from \p hint (< v.size()) on: the samples and
         /// points are mostly asked for in increasing order, a few apart, so a
         /// search starts where the last one ended.
-        template <typename T> std::size_t upperBoundFrom(const std::vector<T> &v, T x, std::size_t hint)
+        template <typename T> std::size_t upperBoundFrom(const PerVertex<T> &v, T x, std::size_t hint)
         {
             const auto at = [&](std::size_t i) { return v.begin() + static_cast<std::ptrdiff_t>(i); };
             if (x < v[hint])

@@ -3,6 +3,8 @@
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/geometric/PathGeometric.h>
 
+#include <boost/container/small_vector.hpp>
+
 #include <utility>
 #include <vector>
 
@@ -11,6 +13,12 @@ namespace ctopprm
     /// The paper's UVD parametrisation of a path: its states at \p count
     /// evenly spaced arc-length fractions 0, 1/(count-1), ..., 1, computed on
     /// demand, so a fine resolution costs memory for the path's vertices only.
+    /// What a path's sampling keeps per vertex, inline up to this many
+    /// vertices: the filtering samples tens of thousands of paths of a dozen
+    /// vertices a solve, and an allocation each was a tenth of a poles
+    /// solve's.
+    template <typename T> using PerVertex = boost::container::small_vector<T, 32>;
+
     class ArcLengthSamples
     {
     public:
@@ -33,7 +41,7 @@ namespace ctopprm
 
     private:
         const ompl::geometric::PathGeometric &path_;
-        std::vector<double> cumulative_; ///< arc length at each vertex
+        PerVertex<double> cumulative_; ///< arc length at each vertex
         /// The segment [cumulative_[s], cumulative_[s + 1]] that holds sample
         /// \p k, and its arc length.
         std::size_t segmentOf(std::size_t k, double &at) const;
@@ -67,7 +75,7 @@ namespace ctopprm
 
     private:
         const ompl::geometric::PathGeometric &path_;
-        std::vector<std::size_t> first_;    ///< the index of each vertex among the points
+        PerVertex<std::size_t> first_;      ///< the index of each vertex among the points
         mutable std::size_t vertexHint_{0}; ///< the last point's vertex, where the next one's search starts
     };
 } // namespace ctopprm
