@@ -18,6 +18,7 @@ add_executable(ctopprm_tests
   pipeline/PathGraphTest.cpp
   pipeline/PathSamplingTest.cpp
   pipeline/PrefixTreeTest.cpp
+  pipeline/PassSharingTest.cpp
   pipeline/PathShorteningTest.cpp
   pipeline/DeformationTest.cpp
   pipeline/PathFilteringTest.cpp

@@ -37,6 +37,49 @@ namespace ctopprm
         std::size_t entry;
     };
 
+    /// Values filed under suffix-tree nodes, each node's in the order they
+    /// were filed: two flat arrays, where a std::map of places allocated a
+    /// tree node per entry (a tenth of a poles solve's allocations).
+    template <typename T> class FiledByNode
+    {
+    public:
+        /// Files \p value under \p node, after the node's earlier values.
+        void file(std::size_t node, const T &value)
+        {
+            if (node >= first_.size())
+            {
+                first_.resize(node + 1, none);
+                last_.resize(node + 1, none);
+            }
+            entries_.push_back({value, none});
+            const std::size_t added = entries_.size() - 1;
+            (last_[node] == none ? first_[node] : entries_[last_[node]].next) = added;
+            last_[node] = added;
+        }
+
+        /// The first value filed under \p node for which \p accept(value)
+        /// holds, in the order filed; null when none does.
+        template <typename Accept> const T *find(std::size_t node, Accept &&accept) const
+        {
+            for (std::size_t e = node < first_.size() ? first_[node] : none; e != none; e = entries_[e].next)
+                if (accept(entries_[e].value))
+                    return &entries_[e].value;
+            return nullptr;
+        }
+
+    private:
+        static constexpr std::size_t none = static_cast<std::size_t>(-1);
+
+        struct Entry
+        {
+            T value;
+            std::size_t next;
+        };
+        std::vector<std::size_t> first_; ///< each node's first entry, none when it has none
+        std::vector<std::size_t> last_;  ///< each node's last entry
+        std::vector<Entry> entries_;
+    };
+
     /// The earlier finished passes, with the \p places of their points on
     /// the paths' suffixes, for a pass over a path whose states have the
     /// suffix-tree nodes \p nodes (PrefixTree::addSuffixes).

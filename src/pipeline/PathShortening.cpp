@@ -11,7 +11,6 @@
 
 #include <algorithm>
 #include <array>
-#include <map>
 #include <optional>
 #include <vector>
 
@@ -84,13 +83,18 @@ namespace ctopprm
         constexpr std::size_t minFanPoints = 2;
 
         /// An anchor's place on the paths' common suffixes: the suffix-tree
-        /// node of its segment's first vertex, and its offset among that
-        /// segment's dense points. From an anchor a pull reads only the path
-        /// after it, so two pulls with an anchor at one place go on alike.
-        using SuffixPlace = std::pair<std::size_t, std::size_t>;
+        /// node of its segment's first vertex (the node it is filed under),
+        /// and its offset among that segment's dense points. From an anchor
+        /// a pull reads only the path after it, so two pulls with an anchor
+        /// at one place go on alike.
+        struct AnchorPlace
+        {
+            std::size_t offset;
+            TraceEntry entry;
+        };
 
         /// The earlier pulls' anchors by their places.
-        using AnchorPlaces = std::map<SuffixPlace, TraceEntry>;
+        using AnchorPlaces = FiledByNode<AnchorPlace>;
         using EarlierAnchors = EarlierSuffixes<PullTrace, AnchorPlaces>;
 
         /// Appends to \p result and \p trace what the earlier pull did from
@@ -185,10 +189,12 @@ namespace ctopprm
                 {
                     while (dense.vertexPoint(vertex + 1) <= anchor)
                         ++vertex;
-                    const auto found = later->places.find({later->nodes[vertex], anchor - dense.vertexPoint(vertex)});
-                    if (found != later->places.end())
+                    const std::size_t offset = anchor - dense.vertexPoint(vertex);
+                    const auto *found = later->places.find(
+                        later->nodes[vertex], [&](const AnchorPlace &place) { return place.offset == offset; });
+                    if (found)
                     {
-                        continueAsEarlier(*later, found->second, anchor, result, trace, out);
+                        continueAsEarlier(*later, found->entry, anchor, result, trace, out);
                         break;
                     }
                 }
@@ -279,22 +285,20 @@ namespace ctopprm
         /// The earlier cuts' corners by the suffix-tree node of the corner:
         /// a corner with the same state kept before it and the same path
         /// after it is cut as the earlier one was, and so are all after it.
-        using CornerPlaces = std::multimap<std::size_t, TraceEntry>;
+        using CornerPlaces = FiledByNode<TraceEntry>;
         using EarlierCorners = EarlierSuffixes<CutTrace, CornerPlaces>;
 
         /// The earlier corner at \p corner's place with \p previous kept before it, if any.
         std::optional<TraceEntry> findCorner(const EarlierCorners &earlier, std::size_t corner,
                                              const ompl::base::State *previous, const ompl::base::SpaceInformation &si)
         {
-            const auto [first, last] = earlier.places.equal_range(earlier.nodes[corner]);
-            for (auto c = first; c != last; ++c)
-            {
-                const auto &kept = earlier.traces[c->second.path]->resultStates[c->second.entry - 1];
-                if (si.equalStates(earlier.results[c->second.path].getState(static_cast<unsigned int>(kept - 1)),
-                                   previous))
-                    return c->second;
-            }
-            return std::nullopt;
+            const auto *found = earlier.places.find(earlier.nodes[corner], [&](const TraceEntry &c) {
+                const auto &kept = earlier.traces[c.path]->resultStates[c.entry - 1];
+                return si.equalStates(earlier.results[c.path].getState(static_cast<unsigned int>(kept - 1)), previous);
+            });
+            if (!found)
+                return std::nullopt;
+            return *found;
         }
 
         /// Appends to \p result and \p trace what the earlier cut did from its corner \p from on.
@@ -469,7 +473,9 @@ namespace ctopprm
                 {
                     const std::size_t at = trace.anchors[e].dense;
                     const std::size_t vertex = dense.vertexAt(at);
-                    places.emplace(SuffixPlace{nodes[vertex], at - dense.vertexPoint(vertex)}, TraceEntry{id, e});
+                    const std::size_t offset = at - dense.vertexPoint(vertex);
+                    if (!places.find(nodes[vertex], [&](const AnchorPlace &place) { return place.offset == offset; }))
+                        places.file(nodes[vertex], AnchorPlace{offset, TraceEntry{id, e}});
                 }
             },
             results.paths());
@@ -532,7 +538,7 @@ namespace ctopprm
             },
             [](const auto &path, std::size_t id, const auto &nodes, const CutTrace &, CornerPlaces &places) {
                 for (std::size_t corner = 1; corner + 1 < path.getStateCount(); ++corner)
-                    places.emplace(nodes[corner], TraceEntry{id, corner});
+                    places.file(nodes[corner], TraceEntry{id, corner});
             },
             results);
         return results;
