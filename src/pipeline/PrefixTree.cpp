@@ -1,15 +1,16 @@
 #include "pipeline/PrefixTree.h"
 
+#include "pipeline/StateDistance.h"
+
 #include <algorithm>
 
 namespace ctopprm
 {
-    std::size_t PrefixTree::find(std::size_t parent, const ompl::base::State *state,
-                                 const ompl::base::SpaceInformation &si) const
+    std::size_t PrefixTree::find(std::size_t parent, const ompl::base::State *state, const StateEquality &equal) const
     {
         for (std::size_t n = parent == none ? firstRoot_ : nodes_[parent].firstChild; n != none;
              n = nodes_[n].nextSibling)
-            if (si.equalStates(nodes_[n].state, state))
+            if (equal(nodes_[n].state, state))
                 return n;
         return none;
     }
@@ -18,11 +19,12 @@ namespace ctopprm
     std::size_t PrefixTree::insert(std::size_t count, StateAt &&stateAt, const ompl::base::SpaceInformation &si,
                                    std::size_t id, std::size_t &deepest, std::vector<std::size_t> *nodes)
     {
+        const StateEquality equal(si);
         std::size_t at = none;
         std::size_t common = 0;
         while (common < count)
         {
-            const std::size_t child = find(at, stateAt(common), si);
+            const std::size_t child = find(at, stateAt(common), equal);
             if (child == none)
                 break;
             at = child;

@@ -8,6 +8,8 @@
 
 namespace ctopprm
 {
+    class StateEquality;
+
     /// A trie of paths by their states: the raw paths of one cluster graph
     /// are its edges' paths joined end to end, so most share long prefixes
     /// with an earlier one (on the poles 92-97 % of the forward pull's motion
@@ -58,8 +60,7 @@ namespace ctopprm
                            std::size_t &deepest, std::vector<std::size_t> *nodes);
 
         /// The child of \p parent (a root when none) holding \p state, or none.
-        std::size_t find(std::size_t parent, const ompl::base::State *state,
-                         const ompl::base::SpaceInformation &si) const;
+        std::size_t find(std::size_t parent, const ompl::base::State *state, const StateEquality &equal) const;
 
         std::vector<Node> nodes_;
         std::size_t firstRoot_{none};

@@ -4,6 +4,7 @@
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
 #include <cmath>
+#include <limits>
 #include <typeinfo>
 
 namespace ctopprm
@@ -52,6 +53,37 @@ namespace ctopprm
 
     private:
         const ompl::base::SpaceInformation &si_;
+        unsigned int dimension_; ///< of the R^n space; 0 for any other
+    };
+
+    /// si.getStateSpace()->equalStates(a, b), with OMPL's R^n space compared
+    /// here as OMPL compares it (each coordinate within twice the machine
+    /// epsilon), and a state equal to itself without a question: the pulls'
+    /// tries compare ten thousand states a solve, most of them one state
+    /// seen through two paths.
+    class StateEquality
+    {
+    public:
+        explicit StateEquality(const ompl::base::SpaceInformation &si)
+            : space_(*si.getStateSpace()), dimension_(isPlainRealVectorSpace(space_) ? si.getStateDimension() : 0)
+        {}
+
+        bool operator()(const ompl::base::State *a, const ompl::base::State *b) const
+        {
+            if (a == b)
+                return true;
+            if (dimension_ == 0)
+                return space_.equalStates(a, b);
+            const double *x = a->as<ompl::base::RealVectorStateSpace::StateType>()->values;
+            const double *y = b->as<ompl::base::RealVectorStateSpace::StateType>()->values;
+            for (unsigned int i = 0; i < dimension_; ++i)
+                if (std::fabs(x[i] - y[i]) > 2.0 * std::numeric_limits<double>::epsilon())
+                    return false;
+            return true;
+        }
+
+    private:
+        const ompl::base::StateSpace &space_;
         unsigned int dimension_; ///< of the R^n space; 0 for any other
     };
 } // namespace ctopprm

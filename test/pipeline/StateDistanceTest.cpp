@@ -88,3 +88,38 @@ TEST(StateDistance, AsksASubclassOrAnyOtherSpaceForItsOwnDistance)
     EXPECT_EQ(distance(p.get(), q.get()), se2->distance(p.get(), q.get()));
     EXPECT_GT(distance(p.get(), q.get()), 5.0);
 }
+
+TEST(StateEquality, AnswersAsTheRealVectorSpaceDoesAtItsTolerance)
+{
+    const auto si = spaceInformation(std::make_shared<ob::RealVectorStateSpace>(3));
+    const StateEquality equal(*si);
+    ompl::RNG rng(11);
+    ob::ScopedState<> a(si);
+    ob::ScopedState<> b(si);
+    for (int k = 0; k < 2000; ++k)
+    {
+        for (unsigned int i = 0; i < 3; ++i)
+        {
+            a[i] = rng.uniformReal(-1.0, 1.0);
+            // Offsets below, at and above the space's tolerance, and none.
+            const double offset = std::numeric_limits<double>::epsilon() * rng.uniformInt(0, 4) * 0.75;
+            b[i] = rng.uniformInt(0, 3) == 0 ? a[i] : a[i] + (rng.uniformBool() ? offset : -offset);
+        }
+        ASSERT_EQ(equal(a.get(), b.get()), si->getStateSpace()->equalStates(a.get(), b.get())) << "pair " << k;
+    }
+    EXPECT_TRUE(equal(a.get(), a.get()));
+}
+
+TEST(StateEquality, AsksAnyOtherSpace)
+{
+    const auto se2 = spaceInformation(std::make_shared<ob::SE2StateSpace>());
+    const StateEquality equal(*se2);
+    ob::ScopedState<ob::SE2StateSpace> p(se2);
+    ob::ScopedState<ob::SE2StateSpace> q(se2);
+    p->setXY(1.0, 2.0);
+    p->setYaw(0.5);
+    q = p;
+    EXPECT_TRUE(equal(p.get(), q.get()));
+    q->setYaw(0.6);
+    EXPECT_FALSE(equal(p.get(), q.get()));
+}
