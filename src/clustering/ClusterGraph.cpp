@@ -1,6 +1,7 @@
 #include "clustering/ClusterGraph.h"
 
 #include "clustering/ConnectionPaths.h"
+#include "pipeline/StateDistance.h"
 
 namespace ctopprm
 {
@@ -21,7 +22,7 @@ namespace ctopprm
             if (ptc)
                 break;
             auto path = paths.path(clustering, c.shortest, ptc);
-            const double length = path->length();
+            const double length = pathLength(*path);
             auto portal = std::make_shared<ompl::base::ScopedState<>>(si);
             si->getStateSpace()->interpolate(roadmap.state(c.shortest.u), roadmap.state(c.shortest.v), 0.5,
                                              portal->get());

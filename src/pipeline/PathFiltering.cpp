@@ -23,7 +23,7 @@ namespace ctopprm
             std::vector<double> lengths;
             lengths.reserve(paths.size());
             for (const auto &p : paths)
-                lengths.push_back(p.length());
+                lengths.push_back(pathLength(p));
             return lengths;
         }
 
@@ -267,7 +267,7 @@ namespace ctopprm
             std::vector<double> lengths;
             lengths.reserve(candidates.size());
             for (const auto &c : candidates)
-                lengths.push_back(c.path.length());
+                lengths.push_back(pathLength(c.path));
             const auto order = shortestFirst(lengths);
             // Many raw paths pull to the same path (on the poles 45 % of the
             // first round's candidates have an earlier twin, next to it in
@@ -445,7 +445,7 @@ namespace ctopprm
                 const bool wasCut = isBeyond[i] && cuts < cut.size();
                 shortened.push_back(wasCut ? &cut[cuts] : &pulls[i]);
                 if (wasCut)
-                    lengths[k] = cut[cuts].length();
+                    lengths[k] = pathLength(cut[cuts]);
                 cuts += isBeyond[i] ? 1 : 0;
             }
             observeViews(shortened, pool, [&](const auto &list) { observe(PathStage::shortened, list); });

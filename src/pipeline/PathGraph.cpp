@@ -1,8 +1,10 @@
 #include "pipeline/PathGraph.h"
 
 #include "pipeline/PeriodicCheck.h"
+#include "pipeline/StateDistance.h"
 
 #include <algorithm>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -20,7 +22,12 @@ namespace ctopprm
         {
         public:
             Search(const PathGraph &graph, double maxLength, const ompl::base::PlannerTerminationCondition &ptc)
-                : graph_(graph.graph), paths_(graph), goal_(graph.goal), maxLength_(maxLength), stop_(ptc, 64)
+                : graph_(graph.graph)
+                , paths_(graph)
+                , goal_(graph.goal)
+                , maxLength_(maxLength)
+                , stop_(ptc, 64)
+                , distance_(graph.si ? std::make_optional<StateDistance>(*graph.si) : std::nullopt)
             {}
 
             /// Appends to \p found the paths from \p start that pass exactly
@@ -98,9 +105,9 @@ namespace ctopprm
             double remaining(const Node &node) const
             {
                 // As extended(): without the space information the lengths are the edges'.
-                if (node.vertex == goal_ || node.from == nullptr || paths_.si == nullptr || paths_.goalState == nullptr)
+                if (node.vertex == goal_ || node.from == nullptr || !distance_ || paths_.goalState == nullptr)
                     return 0.0;
-                return paths_.si->distance(node.from, paths_.goalState);
+                return (*distance_)(node.from, paths_.goalState);
             }
 
             void push(const Node &node, double atLeast)
@@ -128,12 +135,12 @@ namespace ctopprm
             double extended(const Node &node, const PathGraph::Graph::edge_descriptor &e, std::size_t next) const
             {
                 const auto &edge = graph_[e];
-                if (!edge.portal || paths_.si == nullptr || node.from == nullptr)
+                if (!edge.portal || !distance_ || node.from == nullptr)
                     return node.length + edge.length;
                 const auto *portal = edge.portal->get();
-                double length = node.length + paths_.si->distance(node.from, portal);
+                double length = node.length + (*distance_)(node.from, portal);
                 if (next == goal_)
-                    length += paths_.si->distance(portal, paths_.goalState);
+                    length += (*distance_)(portal, paths_.goalState);
                 return length;
             }
 
@@ -178,6 +185,7 @@ namespace ctopprm
             std::size_t goal_;
             double maxLength_;
             PeriodicCheck stop_;
+            const std::optional<StateDistance> distance_;  ///< of the graph's space, when it has one
             std::vector<Node> nodes_;                      ///< every partial path made, each once
             std::vector<Entry> open_;                      ///< a heap of the partial paths not yet extended
             std::vector<std::size_t> onPath_;              ///< expand()'s buffers

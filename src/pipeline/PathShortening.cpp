@@ -7,6 +7,7 @@
 #include "pipeline/PathSampling.h"
 #include "pipeline/PeriodicCheck.h"
 #include "pipeline/SharedStatePaths.h"
+#include "pipeline/StateDistance.h"
 #include "pipeline/StatePool.h"
 
 #include <algorithm>
@@ -129,6 +130,7 @@ namespace ctopprm
                   ompl::geometric::PathGeometric &result)
         {
             const auto &si = path.getSpaceInformation();
+            const StateDistance distance(*si);
             const DensePoints dense(path, uvdResolution);
             const std::size_t m = dense.size();
             if (m == 0)
@@ -248,7 +250,7 @@ namespace ctopprm
                     // Reaching only a repeated vertex of the path moves the
                     // anchor but adds no zero-length motion.
                     dense.state(reach, next);
-                    if (si->distance(anchorState, next) > 0)
+                    if (distance(anchorState, next) > 0)
                         out.appendMade(result, next);
                     trace.anchors.push_back({anchor, reach + 1, result.getStateCount()});
                     std::swap(anchorState, next);
@@ -321,6 +323,7 @@ namespace ctopprm
                                            const EarlierCorners *later = nullptr)
         {
             const auto &si = path.getSpaceInformation();
+            const StateDistance distance(*si);
             const std::size_t n = path.getStateCount();
             // One named result on every return, so that it is not copied
             // (PathGeometric has no move constructor).
@@ -378,9 +381,9 @@ namespace ctopprm
                 // two, each with a segment too short to cut along: it is dropped
                 // when the motion past it is free (a triangle narrower than
                 // Delta d, which the sweeps ignore anyway).
-                if (si->distance(previous, corner) < uvdResolution && countedCheckMotion(*si, previous, next))
+                if (distance(previous, corner) < uvdResolution && countedCheckMotion(*si, previous, next))
                     continue;
-                const double longer = std::max(si->distance(previous, corner), si->distance(corner, next));
+                const double longer = std::max(distance(previous, corner), distance(corner, next));
                 const double step = longer > uvdResolution ? uvdResolution / longer : 1.0;
                 // The chord's ends stop at the segments' midpoints: a corner cut
                 // further would leave the next one a segment too short to cut
@@ -492,12 +495,13 @@ namespace ctopprm
     {
         const std::size_t n = path.getStateCount();
         if (n < 3)
-            return path.length();
+            return pathLength(path);
         const auto &si = *path.getSpaceInformation();
+        const StateDistance distance(si);
         std::vector<double> lengths(n - 1);
         for (std::size_t i = 0; i + 1 < n; ++i)
-            lengths[i] = si.distance(path.getState(static_cast<unsigned int>(i)),
-                                     path.getState(static_cast<unsigned int>(i + 1)));
+            lengths[i] =
+                distance(path.getState(static_cast<unsigned int>(i)), path.getState(static_cast<unsigned int>(i + 1)));
         // Corner j is kept or cut, never dropped, when the state kept before
         // it is at least uvdResolution away: the segment before it is at
         // least twice as long (the state kept lies on its first half, or
@@ -514,10 +518,10 @@ namespace ctopprm
                 continue;
             si.getStateSpace()->interpolate(path.getState(static_cast<unsigned int>(i)),
                                             path.getState(static_cast<unsigned int>(i + 1)), 0.5, midpoint);
-            bound += si.distance(last, midpoint);
+            bound += distance(last, midpoint);
             std::swap(last, midpoint);
         }
-        bound += si.distance(last, path.getState(static_cast<unsigned int>(n - 1)));
+        bound += distance(last, path.getState(static_cast<unsigned int>(n - 1)));
         si.freeState(last);
         si.freeState(midpoint);
         return bound;

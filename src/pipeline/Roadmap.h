@@ -15,6 +15,7 @@
 namespace ctopprm
 {
     class SeededSampler;
+    class StateDistance;
 
     struct RoadmapVertex
     {
@@ -66,6 +67,7 @@ namespace ctopprm
 
     private:
         ompl::base::SpaceInformationPtr si_;
+        std::unique_ptr<const StateDistance> distance_; ///< an edge's length, to the bit si_->distance()'s
         RoadmapGraph graph_;
         std::size_t expectedDegree_{0}; ///< of a vertex added, from the last reserve()
         Vertex start_;

@@ -2,6 +2,7 @@
 
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
 
 #include <cmath>
 #include <limits>
@@ -55,6 +56,17 @@ namespace ctopprm
         const ompl::base::SpaceInformation &si_;
         unsigned int dimension_; ///< of the R^n space; 0 for any other
     };
+
+    /// path.length(), to the bit: the same sum of the same distances, in
+    /// its order.
+    inline double pathLength(const ompl::geometric::PathGeometric &path)
+    {
+        const StateDistance distance(*path.getSpaceInformation());
+        double length = 0.0;
+        for (unsigned int i = 1; i < path.getStateCount(); ++i)
+            length += distance(path.getState(i - 1), path.getState(i));
+        return length;
+    }
 
     /// si.getStateSpace()->equalStates(a, b), with OMPL's R^n space compared
     /// here as OMPL compares it (each coordinate within twice the machine

@@ -123,3 +123,22 @@ TEST(StateEquality, AsksAnyOtherSpace)
     q->setYaw(0.6);
     EXPECT_FALSE(equal(p.get(), q.get()));
 }
+
+TEST(PathLength, IsThePathsOwnLengthToTheBit)
+{
+    ompl::RNG rng(5);
+    for (const auto &si : {spaceInformation(std::make_shared<ob::RealVectorStateSpace>(2)),
+                           spaceInformation(std::make_shared<ob::RealVectorStateSpace>(3)),
+                           spaceInformation(std::make_shared<ob::SE2StateSpace>())})
+    {
+        ompl::geometric::PathGeometric path(si);
+        EXPECT_EQ(pathLength(path), 0.0);
+        ob::ScopedState<> state(si);
+        for (int k = 0; k < 50; ++k)
+        {
+            state.random();
+            path.append(state.get());
+            ASSERT_EQ(pathLength(path), path.length()) << "states " << k + 1;
+        }
+    }
+}
