@@ -10,6 +10,8 @@
 #include "pipeline/StateDistance.h"
 #include "pipeline/StatePool.h"
 
+#include <boost/container/small_vector.hpp>
+
 #include <algorithm>
 #include <array>
 #include <optional>
@@ -30,7 +32,8 @@ namespace ctopprm
                 std::size_t blocked;      ///< the first point past its reach (the count of points at the end)
                 std::size_t resultStates; ///< the result's states once the reach's end was added
             };
-            std::vector<Anchor> anchors;
+            /// Inline for a pull's usual few (a pull made an allocation for them each).
+            boost::container::small_vector<Anchor, 16> anchors;
             bool finished{false};
         };
 
@@ -135,9 +138,8 @@ namespace ctopprm
             const std::size_t m = dense.size();
             if (m == 0)
                 return;
-            // A pull seldom keeps more states (or anchors) than it was given.
+            // A pull seldom keeps more states than it was given.
             result.getStates().reserve(path.getStateCount());
-            trace.anchors.reserve(path.getStateCount());
             const PooledState anchorHolder(pool);
             const PooledState nextHolder(pool);
             ompl::base::State *anchorState = anchorHolder.get();
@@ -278,7 +280,8 @@ namespace ctopprm
         /// next state).
         struct CutTrace
         {
-            std::vector<std::size_t> resultStates; ///< after the start and after each corner
+            /// After the start and after each corner, inline for a cut's usual few.
+            boost::container::small_vector<std::size_t, 16> resultStates;
             bool finished{false};
         };
 
