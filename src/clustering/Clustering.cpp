@@ -176,8 +176,8 @@ namespace ctopprm
         }
 
         /// Appends \p v's centroid, ..., its parent, \p v to \p path. The
-        /// chains are sized first: grown a vertex at a time, they were a
-        /// tenth of a poles solve's allocations.
+        /// chains are sized first: grown a vertex at a time, they made a
+        /// fourteenth of a poles solve's allocations.
         void appendFromCentroid(const Clustering &c, Vertex v, std::vector<Vertex> &path)
         {
             path.resize(path.size() + chainLength(c, v));

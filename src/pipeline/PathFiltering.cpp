@@ -159,8 +159,8 @@ namespace ctopprm
         /// \p count kept paths nearest \p profile, nearest first, ties by
         /// index; kept path k is left out when \p leftOut(k). A sum is
         /// stopped once it is past the count-th nearest found so far: most
-        /// of the kept paths are far from a candidate, and the sums were a
-        /// twentieth of the poles' filtering.
+        /// of the kept paths are far from a candidate (on the poles the
+        /// search's own instructions fell by a sixth).
         template <typename LeftOut>
         void nearestProfiles(const ompl::geometric::PathGeometric &profile,
                              const std::vector<ompl::geometric::PathGeometric> &keptProfiles, std::size_t count,

@@ -10,15 +10,14 @@
 
 namespace ctopprm
 {
+    /// What a path's sampling keeps per vertex, inline up to 32 vertices:
+    /// the filtering samples thousands of paths of a dozen vertices a solve,
+    /// and an allocation each was a tenth of the poles' allocations.
+    template <typename T> using PerVertex = boost::container::small_vector<T, 32>;
+
     /// The paper's UVD parametrisation of a path: its states at \p count
     /// evenly spaced arc-length fractions 0, 1/(count-1), ..., 1, computed on
     /// demand, so a fine resolution costs memory for the path's vertices only.
-    /// What a path's sampling keeps per vertex, inline up to this many
-    /// vertices: the filtering samples tens of thousands of paths of a dozen
-    /// vertices a solve, and an allocation each was a tenth of a poles
-    /// solve's.
-    template <typename T> using PerVertex = boost::container::small_vector<T, 32>;
-
     class ArcLengthSamples
     {
     public:

@@ -71,8 +71,8 @@ namespace ctopprm
     /// si.getStateSpace()->equalStates(a, b), with OMPL's R^n space compared
     /// here as OMPL compares it (each coordinate within twice the machine
     /// epsilon), and a state equal to itself without a question: the pulls'
-    /// tries compare ten thousand states a solve, most of them one state
-    /// seen through two paths.
+    /// tries compare ten thousand states a solve, many of them one state
+    /// seen through two paths (the raw paths share the roadmap's states).
     class StateEquality
     {
     public:

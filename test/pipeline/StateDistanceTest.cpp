@@ -41,6 +41,15 @@ namespace
         return si;
     }
 
+    /// An SE(2) state of \p si at (\p x, \p y) with yaw \p yaw.
+    ob::ScopedState<ob::SE2StateSpace> se2State(const ob::SpaceInformationPtr &si, double x, double y, double yaw)
+    {
+        ob::ScopedState<ob::SE2StateSpace> state(si);
+        state->setXY(x, y);
+        state->setYaw(yaw);
+        return state;
+    }
+
     /// Expects StateDistance to give si->distance() to the bit for random pairs of states.
     void expectTheSpacesDistance(const ob::SpaceInformationPtr &si)
     {
@@ -79,12 +88,8 @@ TEST(StateDistance, AsksASubclassOrAnyOtherSpaceForItsOwnDistance)
 
     const auto se2 = spaceInformation(std::make_shared<ob::SE2StateSpace>());
     const StateDistance distance(*se2);
-    ob::ScopedState<ob::SE2StateSpace> p(se2);
-    ob::ScopedState<ob::SE2StateSpace> q(se2);
-    p->setXY(0.0, 0.0);
-    p->setYaw(3.0);
-    q->setXY(3.0, 4.0);
-    q->setYaw(-3.0);
+    const auto p = se2State(se2, 0.0, 0.0, 3.0);
+    const auto q = se2State(se2, 3.0, 4.0, -3.0);
     EXPECT_EQ(distance(p.get(), q.get()), se2->distance(p.get(), q.get()));
     EXPECT_GT(distance(p.get(), q.get()), 5.0);
 }
@@ -114,14 +119,9 @@ TEST(StateEquality, AsksAnyOtherSpace)
 {
     const auto se2 = spaceInformation(std::make_shared<ob::SE2StateSpace>());
     const StateEquality equal(*se2);
-    ob::ScopedState<ob::SE2StateSpace> p(se2);
-    ob::ScopedState<ob::SE2StateSpace> q(se2);
-    p->setXY(1.0, 2.0);
-    p->setYaw(0.5);
-    q = p;
-    EXPECT_TRUE(equal(p.get(), q.get()));
-    q->setYaw(0.6);
-    EXPECT_FALSE(equal(p.get(), q.get()));
+    const auto p = se2State(se2, 1.0, 2.0, 0.5);
+    EXPECT_TRUE(equal(p.get(), se2State(se2, 1.0, 2.0, 0.5).get()));
+    EXPECT_FALSE(equal(p.get(), se2State(se2, 1.0, 2.0, 0.6).get()));
 }
 
 TEST(PathLength, IsThePathsOwnLengthToTheBit)
