@@ -102,7 +102,7 @@ namespace ctopprm
             return distance(roadmap.state(x), roadmap.state(y));
         };
         const BridgeDistance bridgeDistance = [&](const ClusterBridge &x, const ClusterBridge &y) {
-            return vertexDistance(x.u, y.u) + vertexDistance(x.v, y.v);
+            return distance(roadmap.state(x.u), roadmap.state(y.u)) + distance(roadmap.state(x.v), roadmap.state(y.v));
         };
         while (clustering.clusterCount() < settings.maxClusters && !ptc)
         {

@@ -141,7 +141,8 @@ namespace ctopprm
                     connection.longest = bridge;
             }
             connections.push_back(connection);
-            if (bridgeDistance)
+            // A pair of one bridge has no farther one.
+            if (bridgeDistance && end - run > 1)
             {
                 const ClusterBridge *farthest = nullptr;
                 double far = -1.0;

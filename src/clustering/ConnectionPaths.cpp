@@ -1,6 +1,7 @@
 #include "clustering/ConnectionPaths.h"
 
 #include "pipeline/Deformation.h"
+#include "pipeline/PathMoves.h"
 #include "pipeline/PathShortening.h"
 
 namespace ctopprm
@@ -39,8 +40,10 @@ namespace ctopprm
     ConnectionPaths::shortenAndKeep(const std::vector<Vertex> &vertices, const ompl::geometric::PathGeometric &raw,
                                     const ompl::base::PlannerTerminationCondition &ptc)
     {
-        auto result =
-            std::make_shared<const ompl::geometric::PathGeometric>(shortenPath(raw, uvdResolution_, ptc, pool_));
+        auto shortened = shortenPath(raw, uvdResolution_, ptc, pool_);
+        // Its states handed over, not copied (PathGeometric has no move constructor).
+        auto result = std::make_shared<ompl::geometric::PathGeometric>(shortened.getSpaceInformation());
+        swapStates(*result, shortened);
         // An interrupted shortening is valid but unfinished: do not remember it.
         if (!ptc)
             paths_.emplace(vertices, result);
