@@ -176,26 +176,22 @@ namespace ctopprm
             return length;
         }
 
-        /// Appends \p v's centroid, ..., its parent, \p v to \p path. The
-        /// chains are sized first: grown a vertex at a time, they made a
-        /// fourteenth of a poles solve's allocations.
-        void appendFromCentroid(const Clustering &c, Vertex v, std::vector<Vertex> &path)
-        {
-            path.resize(path.size() + chainLength(c, v));
-            for (auto at = path.end();; v = c.parent[v])
-            {
-                *--at = v;
-                if (c.parent[v] == v)
-                    break;
-            }
-        }
-
-        /// Appends \p v, its parent, ... up to its centroid to \p path.
+        /// Appends \p v, its parent, ... up to its centroid to \p path. The
+        /// callers reserve the chains' room first: grown a vertex at a
+        /// time, they made a fourteenth of a poles solve's allocations.
         void appendTowardsCentroid(const Clustering &c, Vertex v, std::vector<Vertex> &path)
         {
             path.push_back(v);
             for (; c.parent[v] != v; path.push_back(v))
                 v = c.parent[v];
+        }
+
+        /// Appends \p v's centroid, ..., its parent, \p v to \p path.
+        void appendFromCentroid(const Clustering &c, Vertex v, std::vector<Vertex> &path)
+        {
+            const auto first = static_cast<std::ptrdiff_t>(path.size());
+            appendTowardsCentroid(c, v, path);
+            std::reverse(path.begin() + first, path.end());
         }
 
         /// The last vertex the tree paths from the centroid to \p u and to \p v share.
@@ -296,6 +292,7 @@ namespace ctopprm
         appendFromCentroid(c, cycle.u, throughU);
         throughU.push_back(cycle.v);
         std::vector<Vertex> throughV;
+        throughV.reserve(chainLength(c, cycle.v));
         appendFromCentroid(c, cycle.v, throughV);
         return {std::move(throughU), std::move(throughV)};
     }

@@ -297,9 +297,10 @@ namespace ctopprm
         std::optional<TraceEntry> findCorner(const EarlierCorners &earlier, std::size_t corner,
                                              const ompl::base::State *previous, const ompl::base::SpaceInformation &si)
         {
+            const StateEquality equal(si);
             const auto *found = earlier.places.find(earlier.nodes[corner], [&](const TraceEntry &c) {
                 const auto &kept = earlier.traces[c.path]->resultStates[c.entry - 1];
-                return si.equalStates(earlier.results[c.path].getState(static_cast<unsigned int>(kept - 1)), previous);
+                return equal(earlier.results[c.path].getState(static_cast<unsigned int>(kept - 1)), previous);
             });
             if (!found)
                 return std::nullopt;

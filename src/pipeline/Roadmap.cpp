@@ -6,7 +6,6 @@
 #include "pipeline/PeriodicCheck.h"
 
 #include "pipeline/SeededSampler.h"
-#include "pipeline/StateDistance.h"
 
 #include <ompl/util/Console.h>
 
@@ -20,7 +19,7 @@
 namespace ctopprm
 {
     Roadmap::Roadmap(ompl::base::SpaceInformationPtr si, const ompl::base::State *start, const ompl::base::State *goal)
-        : si_(std::move(si)), distance_(std::make_unique<StateDistance>(*si_))
+        : si_(std::move(si)), distance_(*si_)
     {
         start_ = addVertex(start);
         goal_ = addVertex(goal);
@@ -53,7 +52,7 @@ namespace ctopprm
 
     void Roadmap::addEdge(Vertex u, Vertex v)
     {
-        boost::add_edge(u, v, RoadmapEdge{(*distance_)(state(u), state(v))}, graph_);
+        boost::add_edge(u, v, RoadmapEdge{distance_(state(u), state(v))}, graph_);
     }
 
     namespace

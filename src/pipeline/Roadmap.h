@@ -6,6 +6,8 @@
 
 #include <ctopprm/PlannerStatistics.h>
 
+#include "pipeline/StateDistance.h"
+
 #include <boost/graph/adjacency_list.hpp>
 
 #include <memory>
@@ -15,7 +17,6 @@
 namespace ctopprm
 {
     class SeededSampler;
-    class StateDistance;
 
     struct RoadmapVertex
     {
@@ -67,7 +68,7 @@ namespace ctopprm
 
     private:
         ompl::base::SpaceInformationPtr si_;
-        std::unique_ptr<const StateDistance> distance_; ///< an edge's length, to the bit si_->distance()'s
+        const StateDistance distance_; ///< an edge's length, to the bit si_->distance()'s
         RoadmapGraph graph_;
         std::size_t expectedDegree_{0}; ///< of a vertex added, from the last reserve()
         Vertex start_;
