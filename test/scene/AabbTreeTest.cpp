@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <limits>
 #include <vector>
 
 using namespace ctopprm::scene;
@@ -108,4 +109,70 @@ TEST(AabbTree, StopsWhenTheVisitSaysSo)
     EXPECT_FALSE(tree.visitOverlapping(everything, [&](std::uint32_t) { return ++visits < 3; }));
     EXPECT_EQ(visits, 3u);
     EXPECT_TRUE(AabbTree({}).visitOverlapping(everything, [](std::uint32_t) { return false; }));
+}
+
+TEST(AabbTree, TellsApartBoxesCloserThanAFloatsPrecision)
+{
+    // 1e-9 apart at 1000: the same float, so only the double test tells them apart.
+    const std::vector<AlignedBox> boxes{{V(1000, 0, 0), V(1001, 1, 1)}, {V(998, 0, 0), V(999, 1, 1)}};
+    const AabbTree tree(boxes);
+    std::vector<std::uint32_t> seen;
+    tree.visitOverlapping({V(999 + 1e-9, 0, 0), V(1000 - 1e-9, 1, 1)}, [&](std::uint32_t i) {
+        seen.push_back(i);
+        return true;
+    });
+    EXPECT_TRUE(seen.empty());
+    tree.visitOverlapping({V(1000 - 1e-9, 0, 0), V(1000, 1, 1)}, [&](std::uint32_t i) {
+        seen.push_back(i);
+        return true;
+    });
+    EXPECT_EQ(seen, (std::vector<std::uint32_t>{0}));
+}
+
+TEST(AabbTree, FindsBoxesBeyondTheRangeOfAFloat)
+{
+    ompl::RNG rng(7);
+    auto boxes = randomBoxes(rng, 20);
+    const auto wide = static_cast<std::uint32_t>(boxes.size());
+    const std::uint32_t far = wide + 1;
+    boxes.push_back({V(-1e300, 2, 2), V(1e300, 3, 3)});
+    boxes.push_back({V(1e39, 0, 0), V(2e39, 1, 1)});
+    const AabbTree tree(boxes);
+    std::vector<std::uint32_t> seen;
+    tree.visitOverlapping({V(1.5e39, 0.5, 0.5), V(1.5e39, 0.5, 0.5)}, [&](std::uint32_t i) {
+        seen.push_back(i);
+        return true;
+    });
+    EXPECT_EQ(seen, (std::vector<std::uint32_t>{far}));
+    seen.clear();
+    tree.visitOverlapping({V(-1e299, 2.5, 2.5), V(-1e299, 2.5, 2.5)}, [&](std::uint32_t i) {
+        seen.push_back(i);
+        return true;
+    });
+    EXPECT_EQ(seen, (std::vector<std::uint32_t>{wide}));
+}
+
+TEST(AabbTree, TakesACoordinateThatIsNotANumberToOverlapOnItsAxis)
+{
+    // A state that is not finite must reach the exact tests, which fail closed.
+    ompl::RNG rng(9);
+    const auto boxes = randomBoxes(rng, 60);
+    const AabbTree tree(boxes);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    for (const AlignedBox &query : {AlignedBox{V(nan, 1, 1), V(nan, 3, 2)}, AlignedBox{V(5, nan, nan), V(5, nan, nan)},
+                                    AlignedBox{V::Constant(nan), V::Constant(nan)}})
+    {
+        std::vector<std::uint32_t> seen;
+        tree.visitOverlapping(query, [&](std::uint32_t i) {
+            seen.push_back(i);
+            return true;
+        });
+        std::sort(seen.begin(), seen.end());
+        std::vector<std::uint32_t> expected;
+        for (std::uint32_t i = 0; i < boxes.size(); ++i)
+            if (shareAPoint(query, boxes[i]))
+                expected.push_back(i);
+        EXPECT_FALSE(expected.empty());
+        EXPECT_EQ(seen, expected);
+    }
 }
