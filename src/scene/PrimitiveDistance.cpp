@@ -16,6 +16,49 @@ namespace ctopprm::scene
             const double dd = d.squaredNorm();
             return dd > 0.0 ? std::clamp((p - a).dot(d) / dd, 0.0, 1.0) : 0.0;
         }
+
+        /// The distance of segment q0-(q0 + d) in a box's frame to the box [-h, h].
+        double boxFrameDistance(const Eigen::Vector3d &q0, const Eigen::Vector3d &d, const Eigen::Vector3d &h)
+        {
+            std::array<double, 8> cuts{};
+            std::size_t n = 0;
+            cuts[n++] = 0.0;
+            for (int i = 0; i < 3; ++i)
+                if (d[i] != 0.0)
+                    for (const double side : {-h[i], h[i]})
+                    {
+                        const double t = (side - q0[i]) / d[i];
+                        if (t > 0.0 && t < 1.0)
+                            cuts[n++] = t;
+                    }
+            cuts[n++] = 1.0;
+            // At most eight: an insertion sort.
+            for (std::size_t i = 1; i < n; ++i)
+                for (std::size_t j = i; j > 0 && cuts[j - 1] > cuts[j]; --j)
+                    std::swap(cuts[j - 1], cuts[j]);
+            double best = std::numeric_limits<double>::infinity();
+            for (std::size_t k = 0; k + 1 < n; ++k)
+            {
+                const double lo = cuts[k];
+                const double hi = cuts[k + 1];
+                const double mid = 0.5 * (lo + hi);
+                // The piece's quadratic A t^2 + B t + C from its active terms (alpha + beta t)^2.
+                double qa = 0.0, qb = 0.0, qc = 0.0;
+                for (int i = 0; i < 3; ++i)
+                {
+                    const double at = q0[i] + mid * d[i];
+                    if (at <= h[i] && at >= -h[i])
+                        continue;
+                    const double alpha = q0[i] - (at > h[i] ? h[i] : -h[i]);
+                    qa += d[i] * d[i];
+                    qb += 2.0 * alpha * d[i];
+                    qc += alpha * alpha;
+                }
+                const double t = qa > 0.0 ? std::clamp(-qb / (2.0 * qa), lo, hi) : lo;
+                best = std::min(best, std::max(0.0, (qa * t + qb) * t + qc));
+            }
+            return std::sqrt(best);
+        }
     } // namespace
 
     double segmentDistance(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Box &box)
@@ -39,45 +82,80 @@ namespace ctopprm::scene
                 }
             return std::sqrt(std::max(0.0, squared));
         }
+        return boxFrameDistance(q0, box.rotation.transpose() * (b - a), h);
+    }
+
+    bool segmentFarther(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Box &box, double radius)
+    {
+        if (a == b || !a.allFinite() || !b.allFinite())
+            return segmentDistance(a, b, box) > radius;
+        const Eigen::Vector3d q0 = box.rotation.transpose() * (a - box.center);
         const Eigen::Vector3d d = box.rotation.transpose() * (b - a);
-        std::array<double, 8> cuts{};
-        std::size_t n = 0;
-        cuts[n++] = 0.0;
+        const Eigen::Vector3d h = 0.5 * box.size;
+        // A segment that misses the box grown by the radius on some axis at
+        // each of its points is farther. One that meets the box grown by
+        // the radius along one axis only (a slab of the box's cross) is
+        // nearer. Either is known from the parameters where the segment
+        // crosses the planes of the slabs, and the exact distance is left
+        // for a segment that passes an edge or a corner. The margin lies
+        // far above the rounding of either test (1e-16 of these
+        // magnitudes), so this answers as the distance would.
+        const double margin = 1e-9 * (1.0 + radius + h.maxCoeff() + q0.cwiseAbs().maxCoeff() + d.cwiseAbs().maxCoeff());
+        // Where on the segment it lies within each slab of the box (core)
+        // and of the box grown by the radius (grown), both shrunk by the
+        // margin; empty when from > to.
+        std::array<double, 3> coreFrom{}, coreTo{}, grownFrom{}, grownTo{};
+        double enter = 0.0;
+        double leave = 1.0;
         for (int i = 0; i < 3; ++i)
-            if (d[i] != 0.0)
-                for (const double side : {-h[i], h[i]})
-                {
-                    const double t = (side - q0[i]) / d[i];
-                    if (t > 0.0 && t < 1.0)
-                        cuts[n++] = t;
-                }
-        cuts[n++] = 1.0;
-        // At most eight: an insertion sort.
-        for (std::size_t i = 1; i < n; ++i)
-            for (std::size_t j = i; j > 0 && cuts[j - 1] > cuts[j]; --j)
-                std::swap(cuts[j - 1], cuts[j]);
-        double best = std::numeric_limits<double>::infinity();
-        for (std::size_t k = 0; k + 1 < n; ++k)
         {
-            const double lo = cuts[k];
-            const double hi = cuts[k + 1];
-            const double mid = 0.5 * (lo + hi);
-            // The piece's quadratic A t^2 + B t + C from its active terms (alpha + beta t)^2.
-            double qa = 0.0, qb = 0.0, qc = 0.0;
-            for (int i = 0; i < 3; ++i)
+            const double reach = h[i] + radius;
+            // A direction too small for its reciprocal is parallel: it moves
+            // the segment less than the margin along the axis.
+            if (std::abs(d[i]) < 1e-200)
             {
-                const double at = q0[i] + mid * d[i];
-                if (at <= h[i] && at >= -h[i])
-                    continue;
-                const double alpha = q0[i] - (at > h[i] ? h[i] : -h[i]);
-                qa += d[i] * d[i];
-                qb += 2.0 * alpha * d[i];
-                qc += alpha * alpha;
+                const double offset = std::abs(q0[i]);
+                if (offset > reach + margin)
+                    return true;
+                coreFrom[i] = grownFrom[i] = 0.0;
+                coreTo[i] = offset <= h[i] - margin ? 1.0 : -1.0;
+                grownTo[i] = offset <= reach - margin ? 1.0 : -1.0;
+                continue;
             }
-            const double t = qa > 0.0 ? std::clamp(-qb / (2.0 * qa), lo, hi) : lo;
-            best = std::min(best, std::max(0.0, (qa * t + qb) * t + qc));
+            const double inverse = 1.0 / d[i];
+            // Where the segment lies within +-x along the axis; none for x < 0.
+            auto crossing = [&](double x, double &from, double &to) {
+                if (x < 0.0)
+                {
+                    from = 1.0;
+                    to = -1.0;
+                    return;
+                }
+                from = (-x - q0[i]) * inverse;
+                to = (x - q0[i]) * inverse;
+                if (from > to)
+                    std::swap(from, to);
+            };
+            double from = 0.0;
+            double to = 0.0;
+            crossing(reach + margin, from, to);
+            enter = std::max(enter, from);
+            leave = std::min(leave, to);
+            if (enter > leave)
+                return true;
+            crossing(h[i] - margin, coreFrom[i], coreTo[i]);
+            crossing(reach - margin, grownFrom[i], grownTo[i]);
         }
-        return std::sqrt(best);
+        for (int i = 0; i < 3; ++i)
+        {
+            const int j = (i + 1) % 3;
+            const int k = (i + 2) % 3;
+            const double from = std::max({0.0, grownFrom[i], coreFrom[j], coreFrom[k]});
+            const double to = std::min({1.0, grownTo[i], coreTo[j], coreTo[k]});
+            if (from <= to)
+                return false;
+        }
+        return boxFrameDistance(q0, d, h) > radius;
     }
 
     double segmentDistance(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Cylinder &cylinder)
@@ -128,6 +206,16 @@ namespace ctopprm::scene
     {
         const Eigen::Vector3d p = a + closestParameter(a, b, sphere.center) * (b - a);
         return std::max(0.0, (p - sphere.center).norm() - sphere.radius);
+    }
+
+    bool segmentFarther(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Cylinder &cylinder, double radius)
+    {
+        return segmentDistance(a, b, cylinder) > radius;
+    }
+
+    bool segmentFarther(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Sphere &sphere, double radius)
+    {
+        return segmentDistance(a, b, sphere) > radius;
     }
 
     AlignedBox bounds(const Box &box)

@@ -25,6 +25,17 @@ namespace ctopprm::scene
     /// Distance from segment a-b to a solid sphere.
     double segmentDistance(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Sphere &sphere);
 
+    /// Whether segment a-b stays farther than \p radius from the box:
+    /// segmentDistance(a, b, box) > radius, the same answer to the bit. A
+    /// segment that misses the box grown by the radius is told apart by a
+    /// slab test without the distance (most of a motion's boxes that the
+    /// broad phase lets through).
+    bool segmentFarther(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Box &box, double radius);
+    /// segmentDistance(a, b, cylinder) > radius.
+    bool segmentFarther(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Cylinder &cylinder, double radius);
+    /// segmentDistance(a, b, sphere) > radius.
+    bool segmentFarther(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Sphere &sphere, double radius);
+
     /// The axis-aligned bounds of a primitive.
     AlignedBox bounds(const Box &box);
     AlignedBox bounds(const Cylinder &cylinder);

@@ -27,7 +27,7 @@ namespace ctopprm::scene
         const AlignedBox swept{a.cwiseMin(b) - r, a.cwiseMax(b) + r};
         // Touching counts as a collision, as FCL's does.
         auto clear = [&](std::uint32_t i) {
-            return std::visit([&](const auto &shape) { return segmentDistance(a, b, shape); }, primitives_[i]) > radius;
+            return std::visit([&](const auto &shape) { return segmentFarther(a, b, shape, radius); }, primitives_[i]);
         };
         // The grid for a state: a motion's box meets more cells, each listing
         // the walls it crosses again, and the tree was faster for motions.

@@ -84,3 +84,48 @@ TEST(PrimitiveDistance, BoundsOfARotatedBoxHoldItsCorners)
     EXPECT_NEAR(b.min.y(), 2 - std::sqrt(2.0), 1e-12);
     EXPECT_NEAR(b.max.z(), 4, 1e-12);
 }
+
+TEST(PrimitiveDistance, SegmentFartherAnswersAsTheDistanceDoes)
+{
+    // Segments of every direction near boxes of every turn, many within a
+    // hair of the radius, several along an axis (a zero direction
+    // component), and ends that are not finite: farther exactly when the
+    // distance exceeds the radius.
+    std::mt19937 rng(17);
+    std::uniform_real_distribution<double> coordinate(-3.0, 3.0);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    const double radius = 0.3;
+    const Box boxes[] = {
+        {{0.5, -0.2, 0.1}, {2.0, 1.0, 0.5}},
+        {{0.5, -0.2, 0.1}, {2.0, 1.0, 0.5}, Eigen::AngleAxisd(0.9, V(1, -2, 0.5).normalized()).toRotationMatrix()},
+        {{0.0, 0.3, 0.0}, {2.0, 1e-12, 1.0}}}; // a sheet thinner than the test's margin
+    int farther = 0;
+    int nearer = 0;
+    for (const auto &box : boxes)
+        for (int trial = 0; trial < 20000; ++trial)
+        {
+            V a(coordinate(rng), coordinate(rng), coordinate(rng));
+            V b(coordinate(rng), coordinate(rng), coordinate(rng));
+            if (trial % 5 == 1)
+                b[trial % 3] = a[trial % 3];
+            if (trial % 5 == 2)
+                b = a;
+            double r = radius;
+            // Put the radius a rounding's width from the distance itself.
+            if (trial % 5 == 3)
+                r = segmentDistance(a, b, box) * (1.0 + (unit(rng) - 0.5) * 1e-15);
+            const bool expected = segmentDistance(a, b, box) > r;
+            ASSERT_EQ(segmentFarther(a, b, box, r), expected) << "trial " << trial;
+            (expected ? farther : nearer) += 1;
+        }
+    EXPECT_GT(farther, 10000);
+    EXPECT_GT(nearer, 10000);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const double infinity = std::numeric_limits<double>::infinity();
+    for (const auto &box : boxes)
+    {
+        EXPECT_FALSE(segmentFarther(V(nan, 50, 50), V(1, 50, 50), box, radius));
+        EXPECT_FALSE(segmentFarther(V(infinity, 50, 50), V(1, 50, 50), box, radius));
+        EXPECT_TRUE(segmentFarther(V(-5, 50, 50), V(5, 50, 50), box, radius));
+    }
+}
