@@ -39,11 +39,10 @@ namespace ctopprm
         void add(const double *values) override
         {
             coordinates_.insert(coordinates_.end(), values, values + dimension_);
+            // Out of date either way: a new point, or its points now a full tree's.
+            tail_.reset();
             if (size() - tailBegin_ < chunk)
-            {
-                tail_.reset();
                 return;
-            }
             full_.push_back(std::make_unique<Tree>(coordinates_, dimension_, tailBegin_, chunk));
             tailBegin_ += chunk;
         }

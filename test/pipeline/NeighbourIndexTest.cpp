@@ -93,6 +93,34 @@ TEST(NeighbourIndex, FindsTheExactKNearestInRn)
     large.expectExactNearest(14, 97);
 }
 
+TEST(NeighbourIndex, FindsTheExactKNearestWhileVerticesAreAdded)
+{
+    // Asked between additions, as a roadmap grown batch by batch asks: at a
+    // full tree's last point and past it, and after the coordinates moved.
+    RandomRoadmap r(box3(), 4300);
+    NeighbourIndex growing(r.roadmap);
+    std::vector<Vertex> found;
+    Vertex added = 0;
+    for (const Vertex upTo :
+         {Vertex{1}, Vertex{2}, Vertex{100}, Vertex{4095}, Vertex{4096}, Vertex{4097}, Vertex{4300}})
+    {
+        for (; added < upTo; ++added)
+            growing.add(added);
+        for (Vertex v = 0; v < added; v += 1 + added / 7)
+        {
+            std::vector<std::pair<double, Vertex>> all;
+            for (Vertex u = 0; u < added; ++u)
+                all.emplace_back(r.si->distance(r.roadmap.state(v), r.roadmap.state(u)), u);
+            std::sort(all.begin(), all.end());
+            std::vector<Vertex> expected;
+            for (std::size_t i = 0; i < std::min<std::size_t>(14, all.size()); ++i)
+                expected.push_back(all[i].second);
+            growing.nearestK(v, 14, found);
+            ASSERT_EQ(found, expected) << "vertex " << v << " of " << added;
+        }
+    }
+}
+
 TEST(NeighbourIndex, FindsTheExactKNearestInAnyOtherSpace)
 {
     auto space = std::make_shared<ob::SE2StateSpace>();
