@@ -93,13 +93,23 @@ namespace ctopprm::scene
 
             explicit Bounds(const AlignedBox &box)
             {
-                // Clamped first: a double beyond the floats' range has no float to convert to.
-                constexpr double largest = std::numeric_limits<float>::max();
                 for (int a = 0; a < 3; ++a)
                 {
-                    min[a] = Lanes{} + static_cast<float>(std::clamp(box.min[a], -largest, largest));
-                    max[a] = Lanes{} + static_cast<float>(std::clamp(box.max[a], -largest, largest));
+                    min[a] = broadcast(box.min[a]);
+                    max[a] = broadcast(box.max[a]);
                 }
+            }
+
+            /// \p x to nearest in every lane, clamped first: a double beyond
+            /// the floats' range has no float to convert to. The comparisons
+            /// keep a NaN (and compile to a minimum and a maximum, where
+            /// std::clamp's branches cost a motion check a tenth).
+            static Lanes broadcast(double x)
+            {
+                constexpr double largest = std::numeric_limits<float>::max();
+                const double above = x < -largest ? -largest : x;
+                const auto f = static_cast<float>(above > largest ? largest : above);
+                return Lanes{f, f, f, f};
             }
         };
 
@@ -120,9 +130,9 @@ namespace ctopprm::scene
             {
                 const LaneMask apart = (min[0] > query.max[0]) | (max[0] < query.min[0]) | (min[1] > query.max[1]) |
                                        (max[1] < query.min[1]) | (min[2] > query.max[2]) | (max[2] < query.min[2]);
-                unsigned hits = 0;
-                for (int s = 0; s < width; ++s)
-                    hits |= static_cast<unsigned>(apart[s] == 0) << s;
+                // A slot's bit where it is not apart (a lane is all ones or all zeros).
+                const LaneMask bits = ~apart & LaneMask{1, 2, 4, 8};
+                const auto hits = static_cast<unsigned>(bits[0] | bits[1] | bits[2] | bits[3]);
                 return hits & ((1u << count) - 1u);
             }
         };
