@@ -24,18 +24,37 @@
 #include <fstream>
 #include <stdexcept>
 #include <string>
+#include <system_error>
 
 namespace
 {
+    /// One folder per process, so that parallel fuzzing jobs do not share
+    /// files, removed when the process ends (each run left one behind).
+    class Folder
+    {
+    public:
+        Folder() : path_(std::filesystem::temp_directory_path() / ("ctopprm-mesh-fuzz-" + std::to_string(::getpid())))
+        {
+            std::filesystem::create_directories(path_);
+        }
+        ~Folder()
+        {
+            std::error_code ignored;
+            std::filesystem::remove_all(path_, ignored);
+        }
+        Folder(const Folder &) = delete;
+        Folder &operator=(const Folder &) = delete;
+
+        const std::filesystem::path &path() const { return path_; }
+
+    private:
+        std::filesystem::path path_;
+    };
+
     const std::filesystem::path &folder()
     {
-        // One folder per process: parallel fuzzing jobs do not share files.
-        static const auto dir = [] {
-            auto d = std::filesystem::temp_directory_path() / ("ctopprm-mesh-fuzz-" + std::to_string(::getpid()));
-            std::filesystem::create_directories(d);
-            return d;
-        }();
-        return dir;
+        static const Folder folder;
+        return folder.path();
     }
 } // namespace
 
