@@ -23,18 +23,32 @@ namespace ctopprm::scene
 
     bool PrimitiveWorld::free(const Eigen::Vector3d &a, const Eigen::Vector3d &b, double radius) const
     {
+        return a == b ? pointFree(a, radius) : segmentFree(a, b, radius);
+    }
+
+    bool PrimitiveWorld::pointFree(const Eigen::Vector3d &point, double radius) const
+    {
         const Eigen::Vector3d r = Eigen::Vector3d::Constant(radius);
-        const AlignedBox swept{a.cwiseMin(b) - r, a.cwiseMax(b) + r};
+        const AlignedBox swept{point - r, point + r};
         // Touching counts as a collision, as FCL's does.
         auto clear = [&](std::uint32_t i) {
-            return std::visit([&](const auto &shape) { return segmentFarther(a, b, shape, radius); }, primitives_[i]);
+            return std::visit([&](const auto &shape) { return segmentDistance(point, point, shape); }, primitives_[i]) >
+                   radius;
         };
         // The grid for a state: a motion's box meets more cells, each listing
         // the walls it crosses again, and the tree was faster for motions.
-        if (a == b)
-            if (const auto inGrid = grid_.visitOverlapping(swept, clear))
-                return *inGrid;
+        if (const auto inGrid = grid_.visitOverlapping(swept, clear))
+            return *inGrid;
         return tree_.visitOverlapping(swept, clear);
+    }
+
+    bool PrimitiveWorld::segmentFree(const Eigen::Vector3d &a, const Eigen::Vector3d &b, double radius) const
+    {
+        const Eigen::Vector3d r = Eigen::Vector3d::Constant(radius);
+        const AlignedBox swept{a.cwiseMin(b) - r, a.cwiseMax(b) + r};
+        return tree_.visitOverlapping(swept, [&](std::uint32_t i) {
+            return std::visit([&](const auto &shape) { return segmentFarther(a, b, shape, radius); }, primitives_[i]);
+        });
     }
 
     bool PrimitiveWorld::hullFree(const Eigen::Vector3d *points, std::size_t count, double radius) const

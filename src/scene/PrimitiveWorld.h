@@ -42,6 +42,12 @@ namespace ctopprm::scene
 
     private:
         static std::vector<AlignedBox> boundsOf(const std::vector<Primitive> &primitives);
+        /// free() of a state and of a motion, in functions of their own:
+        /// each inlines a descent of the tree, and in one function the two
+        /// cost a state's check 2 ns of 40 and a motion's 8 of 56 (building,
+        /// ctopprm_stage_benchmarks).
+        bool pointFree(const Eigen::Vector3d &point, double radius) const;
+        bool segmentFree(const Eigen::Vector3d &a, const Eigen::Vector3d &b, double radius) const;
 
         std::vector<Primitive> primitives_;
         std::vector<AlignedBox> bounds_; ///< of each primitive
