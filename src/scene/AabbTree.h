@@ -2,7 +2,6 @@
 
 #include <ctopprm/scene/Scene.h>
 
-#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <limits>
@@ -71,7 +70,7 @@ namespace ctopprm::scene
     private:
         static constexpr int width = 4;
         /// The deepest tree the build makes: each split halves a node's
-        /// boxes, so 2^31 boxes (the most a slot can name) need 33 levels.
+        /// boxes, so 2^31 boxes (the most a slot can name) make at most 33 levels.
         static constexpr std::size_t maxDepth = 33;
 
         /// Four floats, one a slot, compared in one instruction where the
@@ -84,8 +83,9 @@ namespace ctopprm::scene
         /// Rounded to nearest, not outward: rounding is monotone, so a
         /// coordinate no less than a slot's bound (itself a float, rounded
         /// outward) rounds to no less than it, and the test stays
-        /// conservative for a few instructions (outward, half the time of
-        /// a motion's broad phase went to rounding its query).
+        /// conservative for a few instructions (rounded outward with
+        /// nextafter, the queries cost the poles 1,006.9 million
+        /// instructions against 938.0).
         struct Bounds
         {
             std::array<Lanes, 3> min;
@@ -101,9 +101,8 @@ namespace ctopprm::scene
             }
 
             /// \p x to nearest in every lane, clamped first: a double beyond
-            /// the floats' range has no float to convert to. The comparisons
-            /// keep a NaN (and compile to a minimum and a maximum, where
-            /// std::clamp's branches cost a motion check a tenth).
+            /// the floats' range has no float to convert to. A NaN fails
+            /// both comparisons and stays one.
             static Lanes broadcast(double x)
             {
                 constexpr double largest = std::numeric_limits<float>::max();
@@ -125,7 +124,7 @@ namespace ctopprm::scene
 
             /// The slots whose bounds overlap \p query, as bits. The test
             /// is the negation of "apart", as AlignedBox::overlaps, so that
-            /// a coordinate that is not a number meets every slot.
+            /// a coordinate that is not a number overlaps every slot on its axis.
             unsigned overlapping(const Bounds &query) const
             {
                 const LaneMask apart = (min[0] > query.max[0]) | (max[0] < query.min[0]) | (min[1] > query.max[1]) |

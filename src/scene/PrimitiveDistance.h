@@ -26,10 +26,11 @@ namespace ctopprm::scene
     double segmentDistance(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Sphere &sphere);
 
     /// Whether segment a-b stays farther than \p radius from the box:
-    /// segmentDistance(a, b, box) > radius, the same answer to the bit. A
-    /// segment that misses the box grown by the radius is told apart by a
-    /// slab test without the distance (most of a motion's boxes that the
-    /// broad phase lets through).
+    /// segmentDistance(a, b, box) > radius, the same answer to the bit. Slab
+    /// tests answer without the distance for a segment that misses the box
+    /// grown by the radius (farther) or passes through a slab of the grown
+    /// box's cross (nearer); the distance is asked only of one that passes
+    /// an edge or a corner (a fifth of the building's box tests).
     bool segmentFarther(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Box &box, double radius);
     /// segmentDistance(a, b, cylinder) > radius.
     bool segmentFarther(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Cylinder &cylinder, double radius);
