@@ -164,7 +164,9 @@ namespace ctopprm::scene
             const Eigen::Vector3d p = a + t * (b - a);
             const double radial = std::max(0.0, (p.head<2>() - cylinder.center).norm() - cylinder.radius);
             const double axial = std::max({0.0, cylinder.zMin - p.z(), p.z() - cylinder.zMax});
-            return std::hypot(radial, axial);
+            // Beside the side (every planar robot's case) the distance is
+            // the radial one, as hypot gives it, without the library's call.
+            return axial == 0.0 ? radial : std::hypot(radial, axial);
         };
         const bool withinHeight = std::min(a.z(), b.z()) >= cylinder.zMin && std::max(a.z(), b.z()) <= cylinder.zMax;
         if (withinHeight)
