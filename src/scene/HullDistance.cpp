@@ -210,20 +210,27 @@ namespace ctopprm::scene
         {
             std::array<Eigen::Vector2d, maxHullPoints> q;
             q.fill(Eigen::Vector2d::Zero());
+            const double bound2 = bound * bound;
+            // The first shadow within the bound answers (a third of the poles'
+            // certificates are refused), and a segment whose nearest point to
+            // the centre is an end was answered by that end: only a nearest
+            // point inside a segment costs a division. A NaN fails a
+            // comparison and is never shown farther.
             for (std::size_t i = 0; i < count; ++i)
+            {
                 q[i] = points[i].head<2>() - centre;
-            double nearest = q[0].squaredNorm();
+                if (!(q[i].squaredNorm() > bound2))
+                    return false;
+            }
             for (std::size_t i = 0; i < count; ++i)
                 for (std::size_t j = i + 1; j < count; ++j)
                 {
                     const Eigen::Vector2d edge = q[j] - q[i];
+                    const double along = -q[i].dot(edge);
                     const double length = edge.squaredNorm();
-                    const double t = length > 0.0 ? std::clamp(-q[i].dot(edge) / length, 0.0, 1.0) : 0.0;
-                    nearest = std::min(nearest, (q[i] + t * edge).squaredNorm());
+                    if (along > 0.0 && along < length && !((q[i] + (along / length) * edge).squaredNorm() > bound2))
+                        return false;
                 }
-            // A NaN fails here and is never shown farther.
-            if (!(nearest > bound * bound))
-                return false;
             // Far from every segment, the centre may still lie inside: in one
             // of the triangles of three shadows (closed).
             auto cross = [](const Eigen::Vector2d &u, const Eigen::Vector2d &v) {

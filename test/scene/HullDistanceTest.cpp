@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 
 #include <array>
+#include <cmath>
 #include <random>
 
 using namespace ctopprm::scene;
@@ -54,6 +55,23 @@ TEST(HullDistance, AHullRoundAPoleIsNotClearOfIt)
     const std::array<V, 3> beside{V(3, -1, 1), V(3, 1, 2), V(5, 0, 0.5)};
     EXPECT_TRUE(hullFarther(beside.data(), 3, pole, 2.89));
     EXPECT_FALSE(hullFarther(beside.data(), 3, pole, 2.91));
+}
+
+TEST(HullDistance, BesideAPoleTheNearestCornerOrSideAnswers)
+{
+    // Within the pole's height: the shadows' nearest point to the axis is a
+    // corner, 2 sqrt(2) from it, or inside a side, 2 from it.
+    const Cylinder pole{{0, 0}, 0.5, 0.0, 2.0};
+    const std::array<V, 4> corner{V(2, 2, 1), V(4, 2, 1.5), V(2, 4, 0.5), V(5, 5, 1)};
+    const double cornerGap = 2.0 * std::sqrt(2.0) - 0.5;
+    EXPECT_TRUE(hullFarther(corner.data(), 4, pole, cornerGap - 0.01));
+    EXPECT_FALSE(hullFarther(corner.data(), 4, pole, cornerGap + 0.01));
+    const std::array<V, 4> side{V(-3, 2, 1), V(3, 2, 1.5), V(-3, 4, 0.5), V(3, 4, 1)};
+    EXPECT_TRUE(hullFarther(side.data(), 4, pole, 1.49));
+    EXPECT_FALSE(hullFarther(side.data(), 4, pole, 1.51));
+    // A corner inside the pole's reach refuses the hull whatever the others.
+    const std::array<V, 3> reaching{V(0.6, 0, 1), V(9, 9, 1), V(9, -9, 1)};
+    EXPECT_FALSE(hullFarther(reaching.data(), 3, pole, 0.2));
 }
 
 TEST(HullDistance, EveryPointOfACertifiedHullIsClear)
