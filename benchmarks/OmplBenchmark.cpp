@@ -80,7 +80,10 @@ int main(int argc, char **argv)
                     run["gate classes INTEGER"] = std::to_string(classes.size());
                 });
                 // Simplification off: the stored paths are the planners' own.
-                benchmark.benchmark(ompl::tools::Benchmark::Request(timeLimit, 8192.0, runs, 0.05, false, true, false));
+                // No console copy: OMPL writes it, empty at this log level, to
+                // a file named after the host and the time in the working
+                // folder, not in --out.
+                benchmark.benchmark(ompl::tools::Benchmark::Request(timeLimit, 8192.0, runs, 0.05, false, false, false));
                 const auto log = (fs::path(out) / (name + ".log")).string();
                 if (!benchmark.saveResultsToFile(log.c_str()))
                     throw std::runtime_error("cannot write " + log);

@@ -14,8 +14,10 @@ grep -q '| 0-2-0 | 2 | CTopPRM |' "$out/tables/tables.md"
 grep -q '| poles poles2 (n = 4) | BlockingSpheres |' "$out/tables/tables.md"
 test "$(wc -l < "$out/tables/runs.jsonl")" -eq $((2 * 3 * 4))
 test -s "$out/tables/samples.png"
-# From $out: OMPL's Benchmark writes its console copy where it runs.
-(cd "$out" && "$ompl" --runs 2 --only windows-0-2-0 --planners CTopPRM,PRM --time-limit 2 --out "$out/ompl" 2> /dev/null)
+# From a folder of its own: it writes nothing but its logs in --out.
+mkdir "$out/cwd"
+(cd "$out/cwd" && "$ompl" --runs 2 --only windows-0-2-0 --planners CTopPRM,PRM --time-limit 2 --out "$out/ompl" 2> /dev/null)
+test -z "$(ls -A "$out/cwd")"
 ompl_benchmark_statistics "$out/ompl/windows-0-2-0-default.log" -d "$out/ompl/db.sqlite" > /dev/null
 test "$(sqlite3 "$out/ompl/db.sqlite" 'SELECT COUNT(*) FROM runs;')" -eq 4
 "$stages" --benchmark_filter='UVDCheck|StateCheck|MotionCheck' --benchmark_min_time=0.01 > "$out/stages.txt" 2>&1
