@@ -83,7 +83,8 @@ int main(int argc, char **argv)
                 // No console copy: OMPL writes it, empty at this log level, to
                 // a file named after the host and the time in the working
                 // folder, not in --out.
-                benchmark.benchmark(ompl::tools::Benchmark::Request(timeLimit, 8192.0, runs, 0.05, false, false, false));
+                benchmark.benchmark(
+                    ompl::tools::Benchmark::Request(timeLimit, 8192.0, runs, 0.05, false, false, false));
                 const auto log = (fs::path(out) / (name + ".log")).string();
                 if (!benchmark.saveResultsToFile(log.c_str()))
                     throw std::runtime_error("cannot write " + log);

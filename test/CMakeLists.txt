@@ -9,6 +9,7 @@ add_executable(ctopprm_tests
   RawPathsTest.cpp
   pipeline/PeriodicCheckTest.cpp
   pipeline/StatePoolTest.cpp
+  pipeline/CheckCountsTest.cpp
   pipeline/SharedStatePathsTest.cpp
   pipeline/StateDistanceTest.cpp
   pipeline/RandomSourceTest.cpp

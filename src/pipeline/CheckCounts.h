@@ -5,6 +5,7 @@
 #include <ompl/base/SpaceInformation.h>
 
 #include <cstdint>
+#include <memory>
 
 namespace ctopprm
 {
@@ -34,11 +35,31 @@ namespace ctopprm
         return si.isValid(state);
     }
 
+    /// dynamic_cast<const Interface *>(owner.get()), remembered for the last
+    /// owner asked on this thread: a cross cast costs a few hundred
+    /// instructions, and every UVD check and shortening asks (1.1 % of a
+    /// poles solve's instructions). The owner is known again by its control block, which
+    /// the weak pointer keeps alive, so an object made later at the same
+    /// address is never taken for it.
+    template <typename Interface, typename Base> const Interface *interfaceOf(const std::shared_ptr<Base> &owner)
+    {
+        thread_local std::weak_ptr<Base> last;
+        thread_local const Base *lastObject = nullptr;
+        thread_local const Interface *cast = nullptr;
+        if (owner.get() != lastObject || last.owner_before(owner) || owner.owner_before(last))
+        {
+            last = owner;
+            lastObject = owner.get();
+            cast = dynamic_cast<const Interface *>(lastObject);
+        }
+        return cast;
+    }
+
     /// The space information's motion validator as a HullValidator, or null
-    /// when it is not one (a dynamic_cast: ask once per pass, not per check).
+    /// when it is not one.
     inline const HullValidator *hullValidatorOf(const ompl::base::SpaceInformation &si)
     {
-        return dynamic_cast<const HullValidator *>(si.getMotionValidator().get());
+        return interfaceOf<HullValidator>(si.getMotionValidator());
     }
 
     /// Whether a piece of a motion that passed passes too, unasked: \p
