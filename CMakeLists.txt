@@ -60,6 +60,7 @@ add_library(ctopprm
   src/pipeline/RandomSource.cpp
   src/pipeline/SeededSampler.cpp
   src/pipeline/NeighbourIndex.cpp
+  src/pipeline/PointGrid.cpp
   src/pipeline/Roadmap.cpp
   src/pipeline/PathGraph.cpp
   src/pipeline/PathSampling.cpp

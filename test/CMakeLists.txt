@@ -15,6 +15,7 @@ add_executable(ctopprm_tests
   pipeline/RandomSourceTest.cpp
   pipeline/SeededSamplerTest.cpp
   pipeline/NeighbourIndexTest.cpp
+  pipeline/PointGridTest.cpp
   pipeline/RoadmapTest.cpp
   pipeline/PathGraphTest.cpp
   pipeline/PathSamplingTest.cpp

@@ -1,6 +1,7 @@
 #include "pipeline/NeighbourIndex.h"
 
 #include "pipeline/Capacity.h"
+#include "pipeline/PointGrid.h"
 #include "pipeline/StateDistance.h"
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -14,36 +15,100 @@
 
 namespace ctopprm
 {
-    class NeighbourIndex::KdForest
+    class NeighbourIndex::Forest
     {
     public:
-        virtual ~KdForest() = default;
+        virtual ~Forest() = default;
         virtual void add(const double *values) = 0;
         virtual void reserve(std::size_t count) = 0;
         virtual void nearestK(std::size_t v, std::size_t k, std::vector<Vertex> &out) = 0;
     };
 
-    /// Full trees of `chunk` points each and one tree of the rest, rebuilt
+    namespace
+    {
+        /// A nanoflann k-d tree of the points begin .. begin + count - 1 of
+        /// a coordinate array. \p Dim is the dimension when known at compile
+        /// time (nanoflann's distances unrolled: the roadmap stage 3 % faster
+        /// on the windows and the building, docs/benchmarks.md "Session 9"),
+        /// -1 otherwise; either finds the same neighbours.
+        template <int Dim> class KdTree
+        {
+        public:
+            KdTree(const std::vector<double> &coordinates, unsigned int dimension, std::size_t begin, std::size_t count)
+                : points_{&coordinates, dimension, begin, count}, index_(dimension, points_)
+            {}
+
+            /// Appends (squared distance, point) of the k nearest, nearest first.
+            void search(const double *query, std::size_t k, std::vector<std::pair<double, Vertex>> &found) const
+            {
+                indices_.resize(k);
+                distances_.resize(k);
+                nanoflann::KNNResultSet<double, std::size_t> result(k);
+                result.init(indices_.data(), distances_.data());
+                index_.findNeighbors(result, query, nanoflann::SearchParams());
+                for (std::size_t i = 0; i < result.size(); ++i)
+                    found.emplace_back(distances_[i], points_.begin + indices_[i]);
+            }
+
+        private:
+            /// nanoflann's view of the points.
+            struct Points
+            {
+                const std::vector<double> *coordinates;
+                unsigned int dimension;
+                std::size_t begin;
+                std::size_t count;
+
+                std::size_t kdtree_get_point_count() const { return count; }
+                double kdtree_get_pt(std::size_t i, std::size_t d) const
+                {
+                    return (*coordinates)[(begin + i) * dimension + d];
+                }
+                template <typename Box> bool kdtree_get_bbox(Box &) const { return false; }
+            };
+
+            Points points_; ///< before index_, which keeps a reference to it
+            nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Points>, Points, Dim, std::size_t>
+                index_;
+            mutable std::vector<std::size_t> indices_;
+            mutable std::vector<double> distances_;
+        };
+
+        /// A PointGrid asked as a KdTree is: the plane's index.
+        class PlaneGrid
+        {
+        public:
+            PlaneGrid(const std::vector<double> &coordinates, unsigned int, std::size_t begin, std::size_t count)
+                : grid_(coordinates, begin, count)
+            {}
+
+            void search(const double *query, std::size_t k, std::vector<std::pair<double, Vertex>> &found) const
+            {
+                grid_.search(query, k, found);
+            }
+
+        private:
+            PointGrid grid_;
+        };
+    } // namespace
+
+    /// Full indices of `chunk` points each and one index of the rest, rebuilt
     /// before a query when points were added: no build takes longer than one
     /// of `chunk` points (under a ms), so the termination condition is never
-    /// kept waiting, where one tree of every point would be rebuilt whole.
-    /// \p Dim is the dimension when known at compile time (nanoflann's
-    /// distances unrolled: the roadmap stage 3 % faster on the windows and
-    /// the building, docs/benchmarks.md "Session 9"), -1 otherwise; either
-    /// finds the same neighbours.
-    template <int Dim> class NeighbourIndex::KdForestOf : public NeighbourIndex::KdForest
+    /// kept waiting, where one index of every point would be rebuilt whole.
+    template <typename Index> class NeighbourIndex::ForestOf : public NeighbourIndex::Forest
     {
     public:
-        explicit KdForestOf(unsigned int dimension) : dimension_(dimension) {}
+        explicit ForestOf(unsigned int dimension) : dimension_(dimension) {}
 
         void add(const double *values) override
         {
             coordinates_.insert(coordinates_.end(), values, values + dimension_);
-            // Out of date either way: a new point, or its points now a full tree's.
+            // Out of date either way: a new point, or its points now a full index's.
             tail_.reset();
             if (size() - tailBegin_ < chunk)
                 return;
-            full_.push_back(std::make_unique<Tree>(coordinates_, dimension_, tailBegin_, chunk));
+            full_.push_back(std::make_unique<Index>(coordinates_, dimension_, tailBegin_, chunk));
             tailBegin_ += chunk;
         }
 
@@ -52,15 +117,15 @@ namespace ctopprm
         void nearestK(std::size_t v, std::size_t k, std::vector<Vertex> &out) override
         {
             if (!tail_ && size() > tailBegin_)
-                tail_ = std::make_unique<Tree>(coordinates_, dimension_, tailBegin_, size() - tailBegin_);
+                tail_ = std::make_unique<Index>(coordinates_, dimension_, tailBegin_, size() - tailBegin_);
             const double *query = &coordinates_[v * dimension_];
             found_.clear();
-            for (const auto &tree : full_)
-                tree->search(query, k, found_);
+            for (const auto &index : full_)
+                index->search(query, k, found_);
             if (tail_)
                 tail_->search(query, k, found_);
             const std::size_t count = std::min(k, found_.size());
-            // One tree's answer is sorted already; several are merged, ties by index.
+            // One index's answer is sorted already; several are merged, ties by vertex.
             if (full_.size() + (tail_ ? 1 : 0) > 1)
                 std::partial_sort(found_.begin(), found_.begin() + static_cast<std::ptrdiff_t>(count), found_.end());
             out.clear();
@@ -71,56 +136,13 @@ namespace ctopprm
     private:
         static constexpr std::size_t chunk = 4096;
 
-        /// nanoflann's view of the points begin .. begin + count - 1.
-        struct Points
-        {
-            const std::vector<double> *coordinates;
-            unsigned int dimension;
-            std::size_t begin;
-            std::size_t count;
-
-            std::size_t kdtree_get_point_count() const { return count; }
-            double kdtree_get_pt(std::size_t i, std::size_t d) const
-            {
-                return (*coordinates)[(begin + i) * dimension + d];
-            }
-            template <typename Box> bool kdtree_get_bbox(Box &) const { return false; }
-        };
-
-        using KdTree =
-            nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Points>, Points, Dim, std::size_t>;
-
-        struct Tree
-        {
-            Tree(const std::vector<double> &coordinates, unsigned int dimension, std::size_t begin, std::size_t count)
-                : points{&coordinates, dimension, begin, count}, index(dimension, points)
-            {}
-
-            /// Appends (squared distance, vertex) of the k nearest in this tree.
-            void search(const double *query, std::size_t k, std::vector<std::pair<double, Vertex>> &found) const
-            {
-                indices.resize(k);
-                distances.resize(k);
-                nanoflann::KNNResultSet<double, std::size_t> result(k);
-                result.init(indices.data(), distances.data());
-                index.findNeighbors(result, query, nanoflann::SearchParams());
-                for (std::size_t i = 0; i < result.size(); ++i)
-                    found.emplace_back(distances[i], points.begin + indices[i]);
-            }
-
-            Points points; ///< before index, which keeps a reference to it
-            KdTree index;
-            mutable std::vector<std::size_t> indices;
-            mutable std::vector<double> distances;
-        };
-
         std::size_t size() const { return coordinates_.size() / dimension_; }
 
         unsigned int dimension_;
         std::vector<double> coordinates_; ///< point i at [i * dimension_, (i + 1) * dimension_)
-        std::vector<std::unique_ptr<Tree>> full_;
+        std::vector<std::unique_ptr<Index>> full_;
         std::size_t tailBegin_{0};
-        std::unique_ptr<Tree> tail_; ///< of the points from tailBegin_ on; null when out of date
+        std::unique_ptr<Index> tail_; ///< of the points from tailBegin_ on; null when out of date
         std::vector<std::pair<double, Vertex>> found_;
     };
 
@@ -131,11 +153,11 @@ namespace ctopprm
         {
             const unsigned int dimension = space.getDimension();
             if (dimension == 2)
-                kd_ = std::make_unique<KdForestOf<2>>(dimension);
+                forest_ = std::make_unique<ForestOf<PlaneGrid>>(dimension);
             else if (dimension == 3)
-                kd_ = std::make_unique<KdForestOf<3>>(dimension);
+                forest_ = std::make_unique<ForestOf<KdTree<3>>>(dimension);
             else
-                kd_ = std::make_unique<KdForestOf<-1>>(dimension);
+                forest_ = std::make_unique<ForestOf<KdTree<-1>>>(dimension);
             return;
         }
         gnat_ = std::make_unique<ompl::NearestNeighborsGNATNoThreadSafety<Vertex>>();
@@ -153,22 +175,22 @@ namespace ctopprm
             throw std::invalid_argument("NeighbourIndex::add: vertex " + std::to_string(v) +
                                         " added out of order (next is " + std::to_string(added_) + ")");
         ++added_;
-        if (kd_)
-            kd_->add(roadmap_.state(v)->as<ompl::base::RealVectorStateSpace::StateType>()->values);
+        if (forest_)
+            forest_->add(roadmap_.state(v)->as<ompl::base::RealVectorStateSpace::StateType>()->values);
         else
             gnat_->add(v);
     }
 
     void NeighbourIndex::reserve(std::size_t count)
     {
-        if (kd_)
-            kd_->reserve(count);
+        if (forest_)
+            forest_->reserve(count);
     }
 
     void NeighbourIndex::nearestK(Vertex v, std::size_t k, std::vector<Vertex> &out)
     {
-        if (kd_)
-            kd_->nearestK(v, k, out);
+        if (forest_)
+            forest_->nearestK(v, k, out);
         else
             gnat_->nearestK(v, k, out);
     }

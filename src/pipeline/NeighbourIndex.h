@@ -11,10 +11,12 @@ namespace ctopprm
 {
     /// The k nearest roadmap vertices of a roadmap vertex, by the space's
     /// distance. In OMPL's R^n space (RealVectorStateSpace itself, whose
-    /// distance is Euclidean) a forest of nanoflann k-d trees over a copy of
-    /// the coordinates; in any other space OMPL's GNAT. Both give the exact k
+    /// distance is Euclidean) a forest of indices over a copy of the
+    /// coordinates, uniform grids (PointGrid) in the plane and nanoflann k-d
+    /// trees otherwise; in any other space OMPL's GNAT. All give the exact k
     /// nearest, nearest first, so the roadmap is the same either way (exact
-    /// distance ties aside); the k-d trees take about a third of GNAT's time.
+    /// distance ties aside); the k-d trees take about a third of GNAT's time,
+    /// the plane's grids about three fifths of the trees'.
     class NeighbourIndex
     {
     public:
@@ -33,12 +35,12 @@ namespace ctopprm
         void nearestK(Vertex v, std::size_t k, std::vector<Vertex> &out);
 
     private:
-        class KdForest;
-        template <int Dim> class KdForestOf;
+        class Forest;
+        template <typename Index> class ForestOf;
 
         const Roadmap &roadmap_;
         Vertex added_{0};
-        std::unique_ptr<KdForest> kd_;
+        std::unique_ptr<Forest> forest_;
         std::unique_ptr<ompl::NearestNeighborsGNATNoThreadSafety<Vertex>> gnat_;
     };
 } // namespace ctopprm

@@ -76,11 +76,16 @@ namespace
         NeighbourIndex index;
     };
 
-    ob::StateSpacePtr box3()
+    ob::StateSpacePtr box(unsigned int dimension)
     {
-        auto space = std::make_shared<ob::RealVectorStateSpace>(3);
+        auto space = std::make_shared<ob::RealVectorStateSpace>(dimension);
         space->setBounds(0.0, 10.0);
         return space;
+    }
+
+    ob::StateSpacePtr box3()
+    {
+        return box(3);
     }
 } // namespace
 
@@ -90,6 +95,17 @@ TEST(NeighbourIndex, FindsTheExactKNearestInRn)
     small.expectExactNearest(14, 1);
     // More than one k-d tree (4096 points each): the answers are merged.
     RandomRoadmap large(box3(), 9000);
+    large.expectExactNearest(14, 97);
+}
+
+TEST(NeighbourIndex, FindsTheExactKNearestInThePlane)
+{
+    // The plane's uniform grids, one and then three (4096 points each).
+    RandomRoadmap small(box(2), 300);
+    small.expectExactNearest(14, 1);
+    small.expectExactNearest(1, 1);
+    small.expectExactNearest(300, 37);
+    RandomRoadmap large(box(2), 9000);
     large.expectExactNearest(14, 97);
 }
 
