@@ -59,20 +59,28 @@ namespace ctopprm
     {
         struct SearchInterrupted
         {};
+        struct TargetSettled
+        {};
 
-        /// Ends a Dijkstra by exception, Boost.Graph's way to stop a search early.
-        class StopOnTermination : public boost::default_dijkstra_visitor
+        /// Ends a Dijkstra by exception, Boost.Graph's way to stop a search
+        /// early: when the termination condition fires, or when the target is
+        /// settled, its distance and its path then final (on windows-1-3-1 a
+        /// search of the whole roadmap was a tenth of the roadmap stage).
+        class StopAtTarget : public boost::default_dijkstra_visitor
         {
         public:
-            explicit StopOnTermination(PeriodicCheck &stop) : stop_(&stop) {}
-            template <typename V, typename G> void examine_vertex(V, const G &)
+            StopAtTarget(PeriodicCheck &stop, Vertex target) : stop_(&stop), target_(target) {}
+            template <typename V, typename G> void examine_vertex(V v, const G &)
             {
+                if (v == target_)
+                    throw TargetSettled{};
                 if (stop_->fired())
                     throw SearchInterrupted{};
             }
 
         private:
             PeriodicCheck *stop_;
+            Vertex target_;
         };
     } // namespace
 
@@ -97,12 +105,14 @@ namespace ctopprm
                                            boost::predecessor_map(parent.data())
                                                .distance_map(distance.data())
                                                .weight_map(weight)
-                                               .visitor(StopOnTermination(stop)));
+                                               .visitor(StopAtTarget(stop, to)));
         }
         catch (const SearchInterrupted &)
         {
             return std::nullopt;
         }
+        catch (const TargetSettled &)
+        {}
         if (to != from && parent[to] == to)
             return std::nullopt;
         RoadmapPath path;
