@@ -109,11 +109,17 @@ namespace ctopprm
                 {
                     if (!(entry < found.back()))
                         continue;
-                    found.pop_back();
-                    --have;
                 }
-                found.insert(std::upper_bound(found.begin() + first, found.end(), entry), entry);
-                ++have;
+                else
+                {
+                    found.emplace_back();
+                    ++have;
+                }
+                // Into place from the back, the farthest found dropped when full.
+                auto place = static_cast<std::ptrdiff_t>(found.size()) - 1;
+                for (; place > first && entry < found[static_cast<std::size_t>(place - 1)]; --place)
+                    found[static_cast<std::size_t>(place)] = found[static_cast<std::size_t>(place - 1)];
+                found[static_cast<std::size_t>(place)] = entry;
             }
         };
         const std::array<std::ptrdiff_t, 2> at{cellOf(query[0], 0), cellOf(query[1], 1)};
