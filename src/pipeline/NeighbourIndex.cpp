@@ -74,11 +74,11 @@ namespace ctopprm
             mutable std::vector<double> distances_;
         };
 
-        /// A PointGrid asked as a KdTree is: the plane's index.
-        class PlaneGrid
+        /// A PointGrid asked as a KdTree is.
+        template <int Dim> class Grid
         {
         public:
-            PlaneGrid(const std::vector<double> &coordinates, unsigned int, std::size_t begin, std::size_t count)
+            Grid(const std::vector<double> &coordinates, unsigned int, std::size_t begin, std::size_t count)
                 : grid_(coordinates, begin, count)
             {}
 
@@ -88,7 +88,7 @@ namespace ctopprm
             }
 
         private:
-            PointGrid grid_;
+            PointGrid<Dim> grid_;
         };
     } // namespace
 
@@ -153,9 +153,9 @@ namespace ctopprm
         {
             const unsigned int dimension = space.getDimension();
             if (dimension == 2)
-                forest_ = std::make_unique<ForestOf<PlaneGrid>>(dimension);
+                forest_ = std::make_unique<ForestOf<Grid<2>>>(dimension);
             else if (dimension == 3)
-                forest_ = std::make_unique<ForestOf<KdTree<3>>>(dimension);
+                forest_ = std::make_unique<ForestOf<Grid<3>>>(dimension);
             else
                 forest_ = std::make_unique<ForestOf<KdTree<-1>>>(dimension);
             return;

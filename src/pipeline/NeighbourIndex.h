@@ -12,11 +12,12 @@ namespace ctopprm
     /// The k nearest roadmap vertices of a roadmap vertex, by the space's
     /// distance. In OMPL's R^n space (RealVectorStateSpace itself, whose
     /// distance is Euclidean) a forest of indices over a copy of the
-    /// coordinates, uniform grids (PointGrid) in the plane and nanoflann k-d
-    /// trees otherwise; in any other space OMPL's GNAT. All give the exact k
-    /// nearest, nearest first, so the roadmap is the same either way (exact
-    /// distance ties aside); the k-d trees take about a third of GNAT's time,
-    /// the plane's grids about three fifths of the trees'.
+    /// coordinates, uniform grids (PointGrid) in R^2 and R^3 and nanoflann
+    /// k-d trees in higher dimensions; in any other space OMPL's GNAT. All
+    /// give the exact k nearest, nearest first, so the roadmap is the same
+    /// either way (exact distance ties aside); the k-d trees take about a
+    /// third of GNAT's time, the grids a third of the trees' in the plane and
+    /// six sevenths in space.
     class NeighbourIndex
     {
     public:

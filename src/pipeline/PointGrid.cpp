@@ -11,43 +11,46 @@ namespace ctopprm
     {
         /// Points a cell holds on average: the k nearest (k = 14) lie in the
         /// query's cell and the next two or three rings; larger cells cost
-        /// distances, smaller ones rings (1 and 1.5 as fast on windows-1-3-1's
-        /// roadmap, 2 a twentieth slower, 3 a third; docs/benchmarks.md
-        /// "Session 25").
-        constexpr double pointsPerCell = 1.5;
+        /// distances, smaller ones rings (the neighbours of windows-1-3-1's
+        /// roadmap as fast with 1 and 1.5, a twentieth slower with 2, a third
+        /// with 3; the building's fastest with 2, 2 % slower with 1.5 or 2.5,
+        /// 8 % with 1; docs/benchmarks.md "Session 25").
+        template <int Dim> constexpr double pointsPerCell = Dim == 2 ? 1.5 : 2.0;
     } // namespace
 
-    PointGrid::PointGrid(const std::vector<double> &coordinates, std::size_t begin, std::size_t count)
+    template <int Dim>
+    PointGrid<Dim>::PointGrid(const std::vector<double> &coordinates, std::size_t begin, std::size_t count)
     {
-        std::array<double, 2> max{};
-        for (std::size_t a = 0; a < 2; ++a)
+        constexpr auto dim = static_cast<std::size_t>(Dim);
+        std::array<double, Dim> max{};
+        for (std::size_t a = 0; a < dim; ++a)
         {
             min_[a] = count == 0 ? 0.0 : std::numeric_limits<double>::infinity();
             max[a] = count == 0 ? 0.0 : -std::numeric_limits<double>::infinity();
         }
         for (std::size_t i = begin; i < begin + count; ++i)
-            for (std::size_t a = 0; a < 2; ++a)
+            for (std::size_t a = 0; a < dim; ++a)
             {
-                min_[a] = std::min(min_[a], coordinates[2 * i + a]);
-                max[a] = std::max(max[a], coordinates[2 * i + a]);
+                min_[a] = std::min(min_[a], coordinates[dim * i + a]);
+                max[a] = std::max(max[a], coordinates[dim * i + a]);
             }
         // The cell's size from the area the points span, over the axes they
         // spread along (points on a line span none), and no more cells than
         // a few per point, however elongated the set.
         double area = 1.0;
         int spread = 0;
-        for (std::size_t a = 0; a < 2; ++a)
+        for (std::size_t a = 0; a < dim; ++a)
             if (max[a] > min_[a])
             {
                 area *= max[a] - min_[a];
                 ++spread;
             }
         const double limit = 4.0 * static_cast<double>(count) + 16.0;
-        cellSize_ = spread == 0 ? 1.0 : std::pow(area * pointsPerCell / static_cast<double>(count), 1.0 / spread);
+        cellSize_ = spread == 0 ? 1.0 : std::pow(area * pointsPerCell<Dim> / static_cast<double>(count), 1.0 / spread);
         for (;;)
         {
             double total = 1.0;
-            for (std::size_t a = 0; a < 2; ++a)
+            for (std::size_t a = 0; a < dim; ++a)
             {
                 const double along =
                     std::min(max[a] > min_[a] ? std::floor((max[a] - min_[a]) / cellSize_) + 1.0 : 1.0, limit);
@@ -59,13 +62,16 @@ namespace ctopprm
             cellSize_ *= 1.01 * std::pow(total / limit, 1.0 / spread);
         }
         // A counting sort of the points by cell, rows of x one after another.
-        const auto cellCount = static_cast<std::size_t>(cells_[0] * cells_[1]);
+        const auto cellCount = static_cast<std::size_t>(cells_[0] * cells_[1] * cells_[2]);
         cellStart_.assign(cellCount + 1, 0);
         std::vector<std::size_t> cellOfPoint(count);
         for (std::size_t i = 0; i < count; ++i)
         {
-            const double *x = &coordinates[2 * (begin + i)];
-            cellOfPoint[i] = static_cast<std::size_t>(cellOf(x[1], 1) * cells_[0] + cellOf(x[0], 0));
+            const double *x = &coordinates[dim * (begin + i)];
+            std::ptrdiff_t z = 0;
+            if constexpr (Dim == 3)
+                z = cellOf(x[2], 2);
+            cellOfPoint[i] = static_cast<std::size_t>((z * cells_[1] + cellOf(x[1], 1)) * cells_[0] + cellOf(x[0], 0));
             ++cellStart_[cellOfPoint[i] + 1];
         }
         for (std::size_t c = 1; c <= cellCount; ++c)
@@ -74,12 +80,13 @@ namespace ctopprm
         std::vector<std::size_t> next(cellStart_.begin(), cellStart_.end() - 1);
         for (std::size_t i = 0; i < count; ++i)
         {
-            const double *x = &coordinates[2 * (begin + i)];
-            entries_[next[cellOfPoint[i]]++] = {{x[0], x[1]}, begin + i};
+            Entry &e = entries_[next[cellOfPoint[i]]++];
+            std::copy_n(&coordinates[dim * (begin + i)], dim, e.x.begin());
+            e.index = begin + i;
         }
     }
 
-    std::ptrdiff_t PointGrid::cellOf(double x, std::size_t axis) const
+    template <int Dim> std::ptrdiff_t PointGrid<Dim>::cellOf(double x, std::size_t axis) const
     {
         const double t = (x - min_[axis]) / cellSize_;
         const std::ptrdiff_t last = cells_[axis] - 1;
@@ -90,7 +97,9 @@ namespace ctopprm
         return static_cast<std::ptrdiff_t>(t);
     }
 
-    void PointGrid::search(const double *query, std::size_t k, std::vector<std::pair<double, std::size_t>> &found) const
+    template <int Dim>
+    void PointGrid<Dim>::search(const double *query, std::size_t k,
+                                std::vector<std::pair<double, std::size_t>> &found) const
     {
         if (k == 0 || entries_.empty())
             return;
@@ -102,9 +111,13 @@ namespace ctopprm
             for (auto i = cellStart_[static_cast<std::size_t>(row + from)]; i < end; ++i)
             {
                 const Entry &e = entries_[i];
-                const double dx = query[0] - e.x[0];
-                const double dy = query[1] - e.x[1];
-                const std::pair<double, std::size_t> entry{dx * dx + dy * dy, e.index};
+                double d2 = 0.0;
+                for (std::size_t a = 0; a < static_cast<std::size_t>(Dim); ++a)
+                {
+                    const double d = query[a] - e.x[a];
+                    d2 += d * d;
+                }
+                const std::pair<double, std::size_t> entry{d2, e.index};
                 if (have == k)
                 {
                     if (!(entry < found.back()))
@@ -122,7 +135,9 @@ namespace ctopprm
                 found[static_cast<std::size_t>(place)] = entry;
             }
         };
-        const std::array<std::ptrdiff_t, 2> at{cellOf(query[0], 0), cellOf(query[1], 1)};
+        std::array<std::ptrdiff_t, 3> at{cellOf(query[0], 0), cellOf(query[1], 1), 0};
+        if constexpr (Dim == 3)
+            at[2] = cellOf(query[2], 2);
         // A point is filed by a division, a cell's side placed by a product:
         // every distance to a side is taken this much shorter, far above
         // their rounding, so a point just past a side is still looked at.
@@ -150,7 +165,7 @@ namespace ctopprm
             if (r > 0)
             {
                 double reach = std::numeric_limits<double>::infinity();
-                for (std::size_t a = 0; a < 2; ++a)
+                for (std::size_t a = 0; a < static_cast<std::size_t>(Dim); ++a)
                 {
                     if (at[a] - r >= 0)
                         reach = std::min(reach, gap(a, at[a] - r));
@@ -162,34 +177,44 @@ namespace ctopprm
             }
             const std::ptrdiff_t x0 = at[0] - r;
             const std::ptrdiff_t x1 = at[0] + r;
-            for (std::ptrdiff_t y = std::max<std::ptrdiff_t>(at[1] - r, 0); y <= std::min(at[1] + r, cells_[1] - 1);
-                 ++y)
+            for (std::ptrdiff_t z = std::max<std::ptrdiff_t>(at[2] - r, 0); z <= std::min(at[2] + r, cells_[2] - 1);
+                 ++z)
             {
-                const double gy = gap(1, y);
-                if (!mayBeNearer(gy))
+                const double gz = Dim == 3 ? gap(2, z) : 0.0;
+                if (!mayBeNearer(gz))
                     continue;
-                const std::ptrdiff_t row = y * cells_[0];
-                if (std::abs(y - at[1]) == r)
+                for (std::ptrdiff_t y = std::max<std::ptrdiff_t>(at[1] - r, 0); y <= std::min(at[1] + r, cells_[1] - 1);
+                     ++y)
                 {
-                    // The ring's top or bottom row, as far along x as a nearer point can lie.
-                    std::ptrdiff_t from = std::max<std::ptrdiff_t>(x0, 0);
-                    std::ptrdiff_t to = std::min(x1, cells_[0] - 1);
-                    if (have == k)
+                    const double gyz = gz + gap(1, y);
+                    if (!mayBeNearer(gyz))
+                        continue;
+                    const std::ptrdiff_t row = (z * cells_[1] + y) * cells_[0];
+                    if (std::abs(y - at[1]) == r || (Dim == 3 && std::abs(z - at[2]) == r))
                     {
-                        const double along = std::sqrt(std::max(found.back().first - gy, 0.0)) + margin;
-                        from = std::max(from, cellOf(query[0] - along, 0));
-                        to = std::min(to, cellOf(query[0] + along, 0));
+                        // A row on the ring's face, as far along x as a nearer point can lie.
+                        std::ptrdiff_t from = std::max<std::ptrdiff_t>(x0, 0);
+                        std::ptrdiff_t to = std::min(x1, cells_[0] - 1);
+                        if (have == k)
+                        {
+                            const double along = std::sqrt(std::max(found.back().first - gyz, 0.0)) + margin;
+                            from = std::max(from, cellOf(query[0] - along, 0));
+                            to = std::min(to, cellOf(query[0] + along, 0));
+                        }
+                        if (from <= to)
+                            visit(row, from, to);
+                        continue;
                     }
-                    if (from <= to)
-                        visit(row, from, to);
-                    continue;
+                    // The two ends of a row inside the ring.
+                    if (x0 >= 0 && mayBeNearer(gyz + gap(0, x0)))
+                        visit(row, x0, x0);
+                    if (x1 < cells_[0] && mayBeNearer(gyz + gap(0, x1)))
+                        visit(row, x1, x1);
                 }
-                // The two ends of a row between.
-                if (x0 >= 0 && mayBeNearer(gy + gap(0, x0)))
-                    visit(row, x0, x0);
-                if (x1 < cells_[0] && mayBeNearer(gy + gap(0, x1)))
-                    visit(row, x1, x1);
             }
         }
     }
+
+    template class PointGrid<2>;
+    template class PointGrid<3>;
 } // namespace ctopprm

@@ -7,18 +7,22 @@
 
 namespace ctopprm
 {
-    /// A uniform grid of cells over a range of points in the plane, for the
-    /// exact k nearest of any query point. The roadmap asks each of its
-    /// vertices for its k nearest: in the plane nanoflann's k-d tree took
-    /// most of the stage's time, where a grid of one or two points a cell
-    /// visits the cells round the query's, ring after ring, and stops when
-    /// no cell farther out can hold a nearer point (docs/benchmarks.md,
-    /// "Session 25"; in space the grid was no faster than the tree).
-    class PointGrid
+    /// A uniform grid of cells over a range of points in the plane or in
+    /// space, for the exact k nearest of any query point. The roadmap asks
+    /// each of its vertices for its k nearest, and nanoflann's k-d tree took
+    /// most of the stage's time in the plane; a grid of one or two points a
+    /// cell visits the cells round the query's, ring after ring, the rows and
+    /// cells of a ring that can hold a point nearer than the k-th found, and
+    /// stops at the first ring that cannot (windows-1-3-1's neighbours 0.23
+    /// -> 0.08 ms, the building's 0.99 -> 0.85; docs/benchmarks.md "Session
+    /// 25").
+    template <int Dim> class PointGrid
     {
+        static_assert(Dim == 2 || Dim == 3, "a grid of the plane or of space");
+
     public:
         /// The points \p begin .. \p begin + \p count - 1 of \p coordinates
-        /// (point i at [2 i, 2 i + 2)), copied: the grid does not refer to \p
+        /// (point i at [Dim i, Dim (i + 1))), copied: the grid does not refer to \p
         /// coordinates later. Finite coordinates only.
         PointGrid(const std::vector<double> &coordinates, std::size_t begin, std::size_t count);
 
@@ -31,17 +35,17 @@ namespace ctopprm
     private:
         struct Entry
         {
-            std::array<double, 2> x;
+            std::array<double, Dim> x;
             std::size_t index;
         };
 
         /// The cell of coordinate \p x on \p axis, clamped to the grid.
         std::ptrdiff_t cellOf(double x, std::size_t axis) const;
 
-        std::array<double, 2> min_{};
+        std::array<double, Dim> min_{};
         double cellSize_{1.0};
-        std::array<std::ptrdiff_t, 2> cells_{1, 1}; ///< cells along x and y
-        std::vector<std::size_t> cellStart_;        ///< cell c's entries: [cellStart_[c], cellStart_[c + 1])
-        std::vector<Entry> entries_;                ///< the points cell by cell, each row of x in order
+        std::array<std::ptrdiff_t, 3> cells_{1, 1, 1}; ///< cells along x, y and z (one in the plane)
+        std::vector<std::size_t> cellStart_;           ///< cell c's entries: [cellStart_[c], cellStart_[c + 1])
+        std::vector<Entry> entries_;                   ///< the points cell by cell, each row of x in order
     };
 } // namespace ctopprm

@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-using ctopprm::PointGrid;
+using PointGrid = ctopprm::PointGrid<2>;
 
 namespace
 {
@@ -97,4 +97,43 @@ TEST(PointGrid, ClusteredPointsFarFromTheRestAnswerAsBruteForce)
     const PointGrid grid(xy, 0, 420);
     for (std::size_t i = 0; i < 420; i += 7)
         ASSERT_EQ(search(grid, &xy[2 * i], 14), bruteForce(xy, 0, 420, &xy[2 * i], 14)) << "point " << i;
+}
+
+TEST(PointGrid, FindsTheExactKNearestInSpaceAndOnItsFlatSets)
+{
+    // Random points in a box, then the same on a plane (no height) and on a
+    // line: the grid spreads its cells over the axes the points span.
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> coordinate(-1.0, 4.0);
+    std::uniform_real_distribution<double> anywhere(-3.0, 6.0);
+    for (const int flat : {0, 1, 2})
+    {
+        std::vector<double> xyz;
+        for (int i = 0; i < 600; ++i)
+        {
+            const double x = coordinate(rng);
+            xyz.insert(xyz.end(), {x, flat == 2 ? 0.5 * x : coordinate(rng), flat >= 1 ? 1.0 : coordinate(rng)});
+        }
+        const ctopprm::PointGrid<3> grid(xyz, 0, 600);
+        for (int trial = 0; trial < 200; ++trial)
+        {
+            const double query[3] = {anywhere(rng), anywhere(rng), anywhere(rng)};
+            for (const std::size_t k : {1, 14, 700})
+            {
+                Found all;
+                for (std::size_t i = 0; i < 600; ++i)
+                {
+                    double d2 = 0.0;
+                    for (std::size_t a = 0; a < 3; ++a)
+                        d2 += (query[a] - xyz[3 * i + a]) * (query[a] - xyz[3 * i + a]);
+                    all.emplace_back(d2, i);
+                }
+                std::sort(all.begin(), all.end());
+                all.resize(std::min<std::size_t>(k, all.size()));
+                Found found;
+                grid.search(query, k, found);
+                ASSERT_EQ(found, all) << "flat " << flat << " trial " << trial << " k " << k;
+            }
+        }
+    }
 }
