@@ -38,9 +38,9 @@ namespace ctopprm
     /// dynamic_cast<const Interface *>(owner.get()), remembered for the last
     /// owner asked on this thread: a cross cast costs a few hundred
     /// instructions, and every UVD check and shortening asks (1.1 % of a
-    /// poles solve's instructions). The owner is known again by its control block, which
-    /// the weak pointer keeps alive, so an object made later at the same
-    /// address is never taken for it.
+    /// poles solve's instructions). The owner is known again by its control
+    /// block, which the weak pointer keeps alive, so an object made later
+    /// at the same address is never taken for it.
     template <typename Interface, typename Base> const Interface *interfaceOf(const std::shared_ptr<Base> &owner)
     {
         thread_local std::weak_ptr<Base> last;

@@ -27,11 +27,8 @@ namespace ctopprm
     namespace
     {
         /// A nanoflann k-d tree of the points begin .. begin + count - 1 of
-        /// a coordinate array. \p Dim is the dimension when known at compile
-        /// time (nanoflann's distances unrolled: the roadmap stage 3 % faster
-        /// on the windows and the building, docs/benchmarks.md "Session 9"),
-        /// -1 otherwise; either finds the same neighbours.
-        template <int Dim> class KdTree
+        /// a coordinate array, of any dimension.
+        class KdTree
         {
         public:
             KdTree(const std::vector<double> &coordinates, unsigned int dimension, std::size_t begin, std::size_t count)
@@ -68,13 +65,13 @@ namespace ctopprm
             };
 
             Points points_; ///< before index_, which keeps a reference to it
-            nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Points>, Points, Dim, std::size_t>
+            nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Points>, Points, -1, std::size_t>
                 index_;
             mutable std::vector<std::size_t> indices_;
             mutable std::vector<double> distances_;
         };
 
-        /// A PointGrid asked as a KdTree is.
+        /// A PointGrid asked as a KdTree is: the index of R^2 and R^3.
         template <int Dim> class Grid
         {
         public:
@@ -157,7 +154,7 @@ namespace ctopprm
             else if (dimension == 3)
                 forest_ = std::make_unique<ForestOf<Grid<3>>>(dimension);
             else
-                forest_ = std::make_unique<ForestOf<KdTree<-1>>>(dimension);
+                forest_ = std::make_unique<ForestOf<KdTree>>(dimension);
             return;
         }
         gnat_ = std::make_unique<ompl::NearestNeighborsGNATNoThreadSafety<Vertex>>();

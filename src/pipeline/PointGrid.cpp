@@ -28,25 +28,35 @@ namespace ctopprm
             min_[a] = count == 0 ? 0.0 : std::numeric_limits<double>::infinity();
             max[a] = count == 0 ? 0.0 : -std::numeric_limits<double>::infinity();
         }
+        // The span of the finite coordinates: a point off it (not finite,
+        // against the constructor's terms) is filed in a cell at its edge.
         for (std::size_t i = begin; i < begin + count; ++i)
             for (std::size_t a = 0; a < dim; ++a)
-            {
-                min_[a] = std::min(min_[a], coordinates[dim * i + a]);
-                max[a] = std::max(max[a], coordinates[dim * i + a]);
-            }
-        // The cell's size from the area the points span, over the axes they
-        // spread along (points on a line span none), and no more cells than
-        // a few per point, however elongated the set.
-        double area = 1.0;
+                if (std::isfinite(coordinates[dim * i + a]))
+                {
+                    min_[a] = std::min(min_[a], coordinates[dim * i + a]);
+                    max[a] = std::max(max[a], coordinates[dim * i + a]);
+                }
+        for (std::size_t a = 0; a < dim; ++a)
+            if (!(min_[a] <= max[a]))
+                min_[a] = max[a] = 0.0;
+        // The cell's size from the measure the points span, over the axes
+        // they spread along (points on a line span no area), and no more
+        // cells than a few per point, however elongated the set.
+        double measure = 1.0;
         int spread = 0;
         for (std::size_t a = 0; a < dim; ++a)
             if (max[a] > min_[a])
             {
-                area *= max[a] - min_[a];
+                measure *= max[a] - min_[a];
                 ++spread;
             }
         const double limit = 4.0 * static_cast<double>(count) + 16.0;
-        cellSize_ = spread == 0 ? 1.0 : std::pow(area * pointsPerCell<Dim> / static_cast<double>(count), 1.0 / spread);
+        cellSize_ =
+            spread == 0 ? 1.0 : std::pow(measure * pointsPerCell<Dim> / static_cast<double>(count), 1.0 / spread);
+        // A span too small for its measure (under- or overflowing) is one cell.
+        if (!(cellSize_ > 0.0) || !std::isfinite(cellSize_))
+            cellSize_ = std::numeric_limits<double>::max();
         for (;;)
         {
             double total = 1.0;

@@ -22,8 +22,9 @@ namespace ctopprm
 
     public:
         /// The points \p begin .. \p begin + \p count - 1 of \p coordinates
-        /// (point i at [Dim i, Dim (i + 1))), copied: the grid does not refer to \p
-        /// coordinates later. Finite coordinates only.
+        /// (point i at [Dim i, Dim (i + 1))), copied: the grid does not refer
+        /// to \p coordinates later. The answers are exact for finite
+        /// coordinates.
         PointGrid(const std::vector<double> &coordinates, std::size_t begin, std::size_t count);
 
         /// Appends (squared distance, point index) of the \p k points nearest

@@ -91,11 +91,15 @@ namespace
 
 TEST(NeighbourIndex, FindsTheExactKNearestInRn)
 {
-    RandomRoadmap small(box3(), 300);
-    small.expectExactNearest(14, 1);
-    // More than one k-d tree (4096 points each): the answers are merged.
-    RandomRoadmap large(box3(), 9000);
-    large.expectExactNearest(14, 97);
+    // Space's grids, then the k-d trees of higher dimensions.
+    for (const unsigned int dimension : {3u, 5u})
+    {
+        RandomRoadmap small(box(dimension), 300);
+        small.expectExactNearest(14, 1);
+        // More than one index (4096 points each): the answers are merged.
+        RandomRoadmap large(box(dimension), 9000);
+        large.expectExactNearest(14, 97);
+    }
 }
 
 TEST(NeighbourIndex, FindsTheExactKNearestInThePlane)

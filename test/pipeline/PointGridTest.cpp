@@ -137,3 +137,18 @@ TEST(PointGrid, FindsTheExactKNearestInSpaceAndOnItsFlatSets)
         }
     }
 }
+
+TEST(PointGrid, SpansTooSmallOrTooLargeForTheirCellsAnswerAsBruteForce)
+{
+    // An area that underflows (subnormal sides) and one that overflows: one
+    // cell each, searched whole.
+    for (const double side : {1e-170, 1e160})
+    {
+        std::vector<double> xy;
+        for (int i = 0; i < 30; ++i)
+            xy.insert(xy.end(), {side * ((i * 7) % 30), side * ((i * 11) % 30)});
+        const PointGrid grid(xy, 0, 30);
+        const double query[2] = {side * 3.3, side * 4.4};
+        EXPECT_EQ(search(grid, query, 5), bruteForce(xy, 0, 30, query, 5)) << "side " << side;
+    }
+}
