@@ -151,9 +151,10 @@ namespace ctopprm
         // A point is filed by a division, a cell's side placed by a product:
         // every distance to a side is taken this much shorter, far above
         // their rounding, so a point just past a side is still looked at.
-        const double margin =
-            1e-9 *
-            (cellSize_ + std::max({1.0, std::abs(query[0]), std::abs(query[1]), std::abs(min_[0]), std::abs(min_[1])}));
+        double scale = 1.0;
+        for (std::size_t a = 0; a < static_cast<std::size_t>(Dim); ++a)
+            scale = std::max({scale, std::abs(query[a]), std::abs(min_[a])});
+        const double margin = 1e-9 * (cellSize_ + scale);
         // The least squared distance from the query, along an axis, to cell c of it.
         auto gap = [&](std::size_t axis, std::ptrdiff_t c) {
             double g = 0.0;
@@ -167,9 +168,9 @@ namespace ctopprm
         // Whether a point this far (squared) may be nearer than the k-th found.
         auto mayBeNearer = [&](double least) { return have < k || least <= found.back().first; };
         // The cells ring after ring round the query's (ring r: r cells away
-        // along one axis, no farther along the other), while a ring can hold
-        // a point nearer than the k-th found; within a ring, the rows and
-        // cells that can.
+        // along some axis and no farther along any), while a ring can hold a
+        // point nearer than the k-th found; within a ring, the rows and cells
+        // that can.
         for (std::ptrdiff_t r = 0;; ++r)
         {
             if (r > 0)
