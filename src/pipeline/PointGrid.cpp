@@ -96,6 +96,17 @@ namespace ctopprm
         }
     }
 
+    template <int Dim> double PointGrid<Dim>::crowding() const
+    {
+        double shared = 0.0;
+        for (std::size_t c = 0; c + 1 < cellStart_.size(); ++c)
+        {
+            const auto n = static_cast<double>(cellStart_[c + 1] - cellStart_[c]);
+            shared += n * n;
+        }
+        return entries_.empty() ? 0.0 : shared / static_cast<double>(entries_.size());
+    }
+
     template <int Dim> std::ptrdiff_t PointGrid<Dim>::cellOf(double x, std::size_t axis) const
     {
         const double t = (x - min_[axis]) / cellSize_;

@@ -33,6 +33,12 @@ namespace ctopprm
         /// nanoflann's L2_Simple_Adaptor sums it, so the two rank alike.
         void search(const double *query, std::size_t k, std::vector<std::pair<double, std::size_t>> &found) const;
 
+        /// The points in a point's cell, itself counted, on average over the
+        /// points: 2.5 to 3 for points spread evenly over their span, about
+        /// the clump's size where most lie in a clump within a wide span
+        /// (a search from the clump then visits them all).
+        double crowding() const;
+
     private:
         struct Entry
         {

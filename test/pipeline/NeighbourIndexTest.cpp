@@ -15,11 +15,17 @@ namespace ob = ompl::base;
 namespace
 {
     /// A roadmap of \p count states, every coordinate uniform in [0, 10]
-    /// (an angle in [-pi, pi]) with a fixed seed, each vertex indexed.
+    /// (an angle in [-pi, pi]) with a fixed seed, each vertex indexed; with
+    /// \p clumped all but one in twenty within [5, 5.01].
     struct RandomRoadmap
     {
-        RandomRoadmap(const ob::StateSpacePtr &space, std::size_t count)
-            : si(makeSpaceInformation(space)), start(si), goal(si), roadmap(si, draw(start), draw(goal)), index(roadmap)
+        RandomRoadmap(const ob::StateSpacePtr &space, std::size_t count, bool clumped = false)
+            : clumped(clumped)
+            , si(makeSpaceInformation(space))
+            , start(si)
+            , goal(si)
+            , roadmap(si, draw(start), draw(goal))
+            , index(roadmap)
         {
             while (roadmap.vertexCount() < count)
                 roadmap.addVertex(draw(start));
@@ -37,8 +43,9 @@ namespace
         const ob::State *draw(ob::ScopedState<> &state)
         {
             std::vector<double> reals(si->getStateDimension());
+            const bool inClump = clumped && rng.uniformInt(0, 19) != 0;
             for (double &x : reals)
-                x = rng.uniformReal(0.0, 10.0);
+                x = inClump ? rng.uniformReal(5.0, 5.01) : rng.uniformReal(0.0, 10.0);
             if (si->getStateSpace()->getType() == ob::STATE_SPACE_SE2)
                 reals[2] = rng.uniformReal(-3.14159, 3.14159);
             si->getStateSpace()->copyFromReals(state.get(), reals);
@@ -68,6 +75,7 @@ namespace
             }
         }
 
+        bool clumped;
         ob::SpaceInformationPtr si;
         ompl::RNG rng{5};
         ob::ScopedState<> start;
@@ -111,6 +119,16 @@ TEST(NeighbourIndex, FindsTheExactKNearestInThePlane)
     small.expectExactNearest(300, 37);
     RandomRoadmap large(box(2), 9000);
     large.expectExactNearest(14, 97);
+}
+
+TEST(NeighbourIndex, FindsTheExactKNearestOfAClumpWithFewFarAway)
+{
+    // A grid of such points would be crowded: its chunk takes a k-d tree.
+    for (const unsigned int dimension : {2u, 3u})
+    {
+        RandomRoadmap clump(box(dimension), 2000, true);
+        clump.expectExactNearest(14, 3);
+    }
 }
 
 TEST(NeighbourIndex, FindsTheExactKNearestWhileVerticesAreAdded)

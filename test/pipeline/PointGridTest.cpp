@@ -152,3 +152,23 @@ TEST(PointGrid, SpansTooSmallOrTooLargeForTheirCellsAnswerAsBruteForce)
         EXPECT_EQ(search(grid, query, 5), bruteForce(xy, 0, 30, query, 5)) << "side " << side;
     }
 }
+
+TEST(PointGrid, CrowdingTellsEvenlySpreadPointsFromAClump)
+{
+    std::mt19937 rng(2);
+    std::uniform_real_distribution<double> coordinate(0.0, 10.0);
+    std::uniform_real_distribution<double> inClump(5.0, 5.01);
+    std::vector<double> even;
+    std::vector<double> clumped;
+    for (int i = 0; i < 1000; ++i)
+    {
+        even.insert(even.end(), {coordinate(rng), coordinate(rng)});
+        if (i % 20 == 0)
+            clumped.insert(clumped.end(), {coordinate(rng), coordinate(rng)});
+        else
+            clumped.insert(clumped.end(), {inClump(rng), inClump(rng)});
+    }
+    EXPECT_LT(PointGrid(even, 0, 1000).crowding(), 3.5);
+    EXPECT_GT(PointGrid(clumped, 0, 1000).crowding(), 500.0);
+    EXPECT_EQ(PointGrid(even, 0, 0).crowding(), 0.0);
+}
