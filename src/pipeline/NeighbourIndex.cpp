@@ -78,10 +78,11 @@ namespace ctopprm
         /// far away: 7.3 us a query in the grid, 1.6 in the tree); sampled
         /// evenly, as the roadmaps are, a point shares its cell with one or
         /// two others.
-        template <int Dim> class Grid
+        template <int Dim> class GridUnlessCrowded
         {
         public:
-            Grid(const std::vector<double> &coordinates, unsigned int dimension, std::size_t begin, std::size_t count)
+            GridUnlessCrowded(const std::vector<double> &coordinates, unsigned int dimension, std::size_t begin,
+                              std::size_t count)
                 : grid_(std::in_place, coordinates, begin, count)
             {
                 if (grid_->crowding() > crowdedCell)
@@ -171,9 +172,9 @@ namespace ctopprm
         {
             const unsigned int dimension = space.getDimension();
             if (dimension == 2)
-                forest_ = std::make_unique<ForestOf<Grid<2>>>(dimension);
+                forest_ = std::make_unique<ForestOf<GridUnlessCrowded<2>>>(dimension);
             else if (dimension == 3)
-                forest_ = std::make_unique<ForestOf<Grid<3>>>(dimension);
+                forest_ = std::make_unique<ForestOf<GridUnlessCrowded<3>>>(dimension);
             else
                 forest_ = std::make_unique<ForestOf<KdTree>>(dimension);
             return;
