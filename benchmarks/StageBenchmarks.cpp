@@ -51,6 +51,7 @@ namespace
         std::vector<ompl::geometric::PathGeometric> distinct;
         ompl::base::State *start;
         ompl::base::State *goal;
+        std::vector<std::unique_ptr<Roadmap>> many; ///< roadmaps()
 
         explicit Stages(const std::string &name)
             : scene(scene::loadScene(std::string(CTOPPRM_SCENES_DIR) + "/" + name + ".yaml"))
@@ -90,6 +91,19 @@ namespace
             sampler.setInformed(start, goal, settings.ellipseRatio * space.si->distance(start, goal));
             buildConnectedRoadmap(*r, sampler, roadmapSettings(settings), never);
             return r;
+        }
+
+        /// Roadmaps of seeds 1 to 16, built when first asked. A benchmark
+        /// that repeats one roadmap's queries times what the branch
+        /// predictor learnt of them: the neighbour search of one roadmap
+        /// 0.079 ms an iteration, of sixteen in turn 0.26 ms, as a solve
+        /// measures it (docs/benchmarks.md, "Session 26").
+        const std::vector<std::unique_ptr<Roadmap>> &roadmaps()
+        {
+            if (many.empty())
+                for (unsigned int seed = 1; seed <= 16; ++seed)
+                    many.push_back(build(seed));
+            return many;
         }
 
         std::vector<GraphPath> search() const
@@ -155,13 +169,16 @@ namespace
     void Neighbours(benchmark::State &state)
     {
         auto &s = stages(sceneName(state));
+        const auto &roadmaps = s.roadmaps();
         std::vector<Vertex> near;
+        std::size_t next = 0;
         for (auto _ : state)
         {
-            NeighbourIndex index(*s.roadmap);
-            for (Vertex v = 0; v < s.roadmap->vertexCount(); ++v)
+            const Roadmap &roadmap = *roadmaps[next++ % roadmaps.size()];
+            NeighbourIndex index(roadmap);
+            for (Vertex v = 0; v < roadmap.vertexCount(); ++v)
                 index.add(v);
-            for (Vertex v = 0; v < s.roadmap->vertexCount(); ++v)
+            for (Vertex v = 0; v < roadmap.vertexCount(); ++v)
                 index.nearestK(v, s.settings.neighbours + 1, near);
             benchmark::DoNotOptimize(near.data());
         }
@@ -222,10 +239,13 @@ namespace
     void StateCheck(benchmark::State &state)
     {
         auto &s = stages(sceneName(state));
+        std::vector<const ompl::base::State *> states;
+        for (const auto &roadmap : s.roadmaps())
+            for (Vertex v = 0; v < roadmap->vertexCount(); ++v)
+                states.push_back(roadmap->state(v));
         std::size_t i = 0;
-        const auto n = s.roadmap->vertexCount();
         for (auto _ : state)
-            benchmark::DoNotOptimize(s.space.si->isValid(s.roadmap->state(i++ % n)));
+            benchmark::DoNotOptimize(s.space.si->isValid(states[i++ % states.size()]));
     }
 
     void MotionCheck(benchmark::State &state)
@@ -233,11 +253,12 @@ namespace
         auto &s = stages(sceneName(state));
         const auto validator = state.range(1) == 0 ? scene::MotionCheck::SweptSphere : scene::MotionCheck::Discrete;
         const auto space = scene::makeSceneSpace(s.scene, validator);
-        // The roadmap's own edges: typical lengths, all free, so each is checked in full.
+        // The roadmaps' own edges: typical lengths, all free, so each is checked in full.
         std::vector<std::pair<const ompl::base::State *, const ompl::base::State *>> motions;
-        for (const auto e : boost::make_iterator_range(boost::edges(s.roadmap->graph())))
-            motions.emplace_back(s.roadmap->state(boost::source(e, s.roadmap->graph())),
-                                 s.roadmap->state(boost::target(e, s.roadmap->graph())));
+        for (const auto &roadmap : s.roadmaps())
+            for (const auto e : boost::make_iterator_range(boost::edges(roadmap->graph())))
+                motions.emplace_back(roadmap->state(boost::source(e, roadmap->graph())),
+                                     roadmap->state(boost::target(e, roadmap->graph())));
         std::size_t i = 0;
         for (auto _ : state)
         {
