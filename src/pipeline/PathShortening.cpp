@@ -126,15 +126,15 @@ namespace ctopprm
         /// need no validity check of their own. With \p earlier, the anchors
         /// it shares are copied, not checked again; with \p later, an anchor
         /// at the place of an earlier pull's goes on as that pull did; \p
-        /// trace receives this pass's anchors.
-        void pull(const ompl::geometric::PathGeometric &path, double uvdResolution,
+        /// trace receives this pass's anchors. \p dense are the path's points
+        /// every uvdResolution.
+        void pull(const ompl::geometric::PathGeometric &path, const DensePoints &dense,
                   const ompl::base::PlannerTerminationCondition &ptc, StatePool &pool, ResultStates &out,
                   const std::optional<EarlierPull> &earlier, PullTrace &trace, const EarlierAnchors *later,
                   ompl::geometric::PathGeometric &result)
         {
             const auto &si = path.getSpaceInformation();
             const StateDistance distance(*si);
-            const DensePoints dense(path, uvdResolution);
             const std::size_t m = dense.size();
             if (m == 0)
                 return;
@@ -270,7 +270,7 @@ namespace ctopprm
             PullTrace unused;
             ResultStates out(pool, nullptr);
             ompl::geometric::PathGeometric result(path.getSpaceInformation());
-            pull(path, uvdResolution, ptc, pool, out, std::nullopt, unused, nullptr, result);
+            pull(path, DensePoints(path, uvdResolution), ptc, pool, out, std::nullopt, unused, nullptr, result);
             return result;
         }
 
@@ -467,20 +467,23 @@ namespace ctopprm
                          const ompl::base::PlannerTerminationCondition &ptc, StatePool &pool, SharedStatePaths &results)
     {
         ResultStates out(pool, &results);
+        // The last path pulled's points, which its anchors are filed by (on
+        // the poles a second reckoning of them was 0.8 % of a solve).
+        std::optional<DensePoints> dense;
         eachSharingWork<PullTrace, AnchorPlaces>(
             paths, ptc,
             [&](const auto &path, const auto &earlier, PullTrace &trace, const EarlierAnchors &later,
                 ompl::geometric::PathGeometric &result) {
-                pull(path, uvdResolution, ptc, pool, out, earlier, trace, &later, result);
+                dense.emplace(path, uvdResolution);
+                pull(path, *dense, ptc, pool, out, earlier, trace, &later, result);
             },
-            [&](const auto &path, std::size_t id, const auto &nodes, const PullTrace &trace, AnchorPlaces &places) {
+            [&](const auto &, std::size_t id, const auto &nodes, const PullTrace &trace, AnchorPlaces &places) {
                 // The first pull to set an anchor at a place keeps it.
-                const DensePoints dense(path, uvdResolution);
                 for (std::size_t e = 0; e < trace.anchors.size(); ++e)
                 {
                     const std::size_t at = trace.anchors[e].dense;
-                    const std::size_t vertex = dense.vertexAt(at);
-                    const std::size_t offset = at - dense.vertexPoint(vertex);
+                    const std::size_t vertex = dense->vertexAt(at);
+                    const std::size_t offset = at - dense->vertexPoint(vertex);
                     if (!places.find(nodes[vertex], [&](const AnchorPlace &place) { return place.offset == offset; }))
                         places.file(nodes[vertex], AnchorPlace{offset, TraceEntry{id, e}});
                 }
