@@ -13,9 +13,9 @@ namespace ctopprm
     /// most of the stage's time in the plane; a grid of one or two points a
     /// cell visits the cells round the query's, ring after ring, the rows and
     /// cells of a ring that can hold a point nearer than the k-th found, and
-    /// stops at the first ring that cannot (windows-1-3-1's neighbours 0.23
-    /// -> 0.08 ms, the building's 0.99 -> 0.85; docs/benchmarks.md "Session
-    /// 25").
+    /// stops at the first ring that cannot (the neighbours of sixteen
+    /// windows-1-3-1 roadmaps in turn 0.38 -> 0.26 ms a roadmap, of the
+    /// building's 1.06 -> 0.93; docs/benchmarks.md "Sessions 25 and 26").
     template <int Dim> class PointGrid
     {
         static_assert(Dim == 2 || Dim == 3, "a grid of the plane or of space");
