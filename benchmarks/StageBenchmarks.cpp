@@ -51,7 +51,7 @@ namespace
         std::vector<ompl::geometric::PathGeometric> distinct;
         ompl::base::State *start;
         ompl::base::State *goal;
-        std::vector<std::unique_ptr<Roadmap>> many; ///< roadmaps()
+        std::vector<std::unique_ptr<Roadmap>> seeded; ///< roadmaps()
 
         explicit Stages(const std::string &name)
             : scene(scene::loadScene(std::string(CTOPPRM_SCENES_DIR) + "/" + name + ".yaml"))
@@ -100,10 +100,10 @@ namespace
         /// measures it (docs/benchmarks.md, "Session 26").
         const std::vector<std::unique_ptr<Roadmap>> &roadmaps()
         {
-            if (many.empty())
+            if (seeded.empty())
                 for (unsigned int seed = 1; seed <= 16; ++seed)
-                    many.push_back(build(seed));
-            return many;
+                    seeded.push_back(build(seed));
+            return seeded;
         }
 
         std::vector<GraphPath> search() const

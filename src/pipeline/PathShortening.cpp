@@ -467,8 +467,9 @@ namespace ctopprm
                          const ompl::base::PlannerTerminationCondition &ptc, StatePool &pool, SharedStatePaths &results)
     {
         ResultStates out(pool, &results);
-        // The last path pulled's points, which its anchors are filed by (on
-        // the poles a second reckoning of them was 0.8 % of a solve).
+        // The points of the path pulled last: eachSharingWork() records a
+        // pull's anchors right after the pull, by the same points (on the
+        // poles a second reckoning of them was 0.8 % of a solve).
         std::optional<DensePoints> dense;
         eachSharingWork<PullTrace, AnchorPlaces>(
             paths, ptc,
