@@ -45,6 +45,16 @@ include(GNUInstallDirs)
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
 set(warnings -Wall -Wextra -Wpedantic -Wshadow)
+# The shared libraries call their own functions directly and may inline
+# them: without it every such call goes through the PLT, in case another
+# library replaces the function (one percent of a solve; docs/benchmarks.md,
+# "Session 27").
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-fno-semantic-interposition CTOPPRM_HAS_NO_SEMANTIC_INTERPOSITION)
+set(library_options ${warnings})
+if(CTOPPRM_HAS_NO_SEMANTIC_INTERPOSITION)
+  list(APPEND library_options -fno-semantic-interposition)
+endif()
 
 # The planners: OMPL, Boost.Graph and Eigen only.
 add_library(ctopprm
@@ -88,7 +98,7 @@ target_include_directories(ctopprm
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${PCG_INCLUDE_DIR})
 target_link_libraries(ctopprm PUBLIC ompl::ompl Eigen3::Eigen PRIVATE Boost::graph nanoflann::nanoflann)
-target_compile_options(ctopprm PRIVATE ${warnings})
+target_compile_options(ctopprm PRIVATE ${library_options})
 set_target_properties(ctopprm PROPERTIES EXPORT_NAME ctopprm POSITION_INDEPENDENT_CODE ON)
 
 # Scenes, the FCL collision model and path labelling.
@@ -116,7 +126,7 @@ target_include_directories(ctopprm_scene
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(ctopprm_scene PUBLIC ctopprm fcl PRIVATE yaml-cpp assimp::assimp)
-target_compile_options(ctopprm_scene PRIVATE ${warnings})
+target_compile_options(ctopprm_scene PRIVATE ${library_options})
 set_target_properties(ctopprm_scene PROPERTIES EXPORT_NAME scene POSITION_INDEPENDENT_CODE ON)
 
 if(CTOPPRM_BUILD_CLI)

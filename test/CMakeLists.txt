@@ -12,6 +12,7 @@ add_executable(ctopprm_tests
   pipeline/CheckCountsTest.cpp
   pipeline/SharedStatePathsTest.cpp
   pipeline/StateDistanceTest.cpp
+  pipeline/StateBoundsTest.cpp
   pipeline/RandomSourceTest.cpp
   pipeline/SeededSamplerTest.cpp
   pipeline/NeighbourIndexTest.cpp

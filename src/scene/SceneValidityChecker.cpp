@@ -1,5 +1,7 @@
 #include <ctopprm/scene/SceneValidityChecker.h>
 
+#include "pipeline/StateBounds.h"
+
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
@@ -19,13 +21,14 @@ namespace ctopprm::scene
         , reachable_(reachable ? std::move(reachable) : world_)
         , robotRadius_(robotRadius)
         , position_(position)
+        , plainBounds_(plainRealVectorBounds(*si))
     {
         specs_.clearanceComputationType = ompl::base::StateValidityCheckerSpecs::EXACT;
     }
 
     bool SceneValidityChecker::isValid(const ompl::base::State *state) const
     {
-        return si_->satisfiesBounds(state) && reachable_->sphereFree(position_(state), robotRadius_);
+        return satisfiesBounds(*si_, plainBounds_, state) && reachable_->sphereFree(position_(state), robotRadius_);
     }
 
     double SceneValidityChecker::clearance(const ompl::base::State *state) const

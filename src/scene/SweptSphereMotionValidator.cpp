@@ -1,5 +1,6 @@
 #include <ctopprm/scene/SweptSphereMotionValidator.h>
 
+#include "pipeline/StateBounds.h"
 #include "scene/StateHull.h"
 
 #include <ompl/base/SpaceInformation.h>
@@ -9,13 +10,17 @@ namespace ctopprm::scene
     SweptSphereMotionValidator::SweptSphereMotionValidator(const ompl::base::SpaceInformationPtr &si,
                                                            std::shared_ptr<const CollisionWorld> world,
                                                            double robotRadius, RobotPosition position)
-        : ompl::base::MotionValidator(si), world_(std::move(world)), robotRadius_(robotRadius), position_(position)
+        : ompl::base::MotionValidator(si)
+        , world_(std::move(world))
+        , robotRadius_(robotRadius)
+        , position_(position)
+        , plainBounds_(plainRealVectorBounds(*si))
     {}
 
     bool SweptSphereMotionValidator::free(const ompl::base::State *s1, const ompl::base::State *s2) const
     {
         // The bounds are a box, so a segment between two states inside them stays inside.
-        return si_->satisfiesBounds(s1) && si_->satisfiesBounds(s2) &&
+        return satisfiesBounds(*si_, plainBounds_, s1) && satisfiesBounds(*si_, plainBounds_, s2) &&
                world_->capsuleFree(position_(s1), position_(s2), robotRadius_);
     }
 

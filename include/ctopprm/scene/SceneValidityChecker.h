@@ -4,6 +4,7 @@
 #include <ctopprm/scene/RobotPosition.h>
 
 #include <ompl/base/StateValidityChecker.h>
+#include <ompl/base/spaces/RealVectorBounds.h>
 
 #include <memory>
 
@@ -32,5 +33,6 @@ namespace ctopprm::scene
         std::shared_ptr<const CollisionWorld> reachable_; ///< world_ when none was given
         double robotRadius_;
         RobotPosition position_;
+        const ompl::base::RealVectorBounds *plainBounds_; ///< for the bounds test without a virtual call
     };
 } // namespace ctopprm::scene

@@ -5,6 +5,7 @@
 #include <ctopprm/scene/RobotPosition.h>
 
 #include <ompl/base/MotionValidator.h>
+#include <ompl/base/spaces/RealVectorBounds.h>
 
 #include <memory>
 
@@ -40,5 +41,6 @@ namespace ctopprm::scene
         std::shared_ptr<const CollisionWorld> world_;
         double robotRadius_;
         RobotPosition position_;
+        const ompl::base::RealVectorBounds *plainBounds_; ///< for the bounds test without a virtual call
     };
 } // namespace ctopprm::scene
