@@ -195,8 +195,9 @@ namespace ctopprm
 
         // Every vertex not yet joined tries its k nearest, so the first batch
         // joins each sample (start and goal too) to its own nearest neighbours
-        // as the paper's roadmap does.
-        for (; joined_ < roadmap_.vertexCount() && !ptc; ++joined_)
+        // as the paper's roadmap does. A join takes about a microsecond: ptc
+        // is asked every so many, as during the draws.
+        for (; joined_ < roadmap_.vertexCount() && !stop.fired(); ++joined_)
         {
             const Vertex v = joined_;
             auto &near = neighbours.near;
