@@ -75,6 +75,7 @@ add_library(ctopprm
   src/pipeline/PathGraph.cpp
   src/pipeline/PathSampling.cpp
   src/pipeline/StatePool.cpp
+  src/pipeline/StateArena.cpp
   src/pipeline/SharedStatePaths.cpp
   src/pipeline/PrefixTree.cpp
   src/pipeline/PathShortening.cpp

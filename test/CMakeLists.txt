@@ -13,6 +13,7 @@ add_executable(ctopprm_tests
   pipeline/SharedStatePathsTest.cpp
   pipeline/StateDistanceTest.cpp
   pipeline/StateBoundsTest.cpp
+  pipeline/StateArenaTest.cpp
   pipeline/RandomSourceTest.cpp
   pipeline/SeededSamplerTest.cpp
   pipeline/NeighbourIndexTest.cpp

@@ -19,21 +19,15 @@
 namespace ctopprm
 {
     Roadmap::Roadmap(ompl::base::SpaceInformationPtr si, const ompl::base::State *start, const ompl::base::State *goal)
-        : si_(std::move(si)), distance_(*si_)
+        : si_(std::move(si)), states_(si_), distance_(*si_)
     {
         start_ = addVertex(start);
         goal_ = addVertex(goal);
     }
 
-    Roadmap::~Roadmap()
-    {
-        for (auto v : boost::make_iterator_range(boost::vertices(graph_)))
-            si_->freeState(graph_[v].state);
-    }
-
     Vertex Roadmap::addVertex(const ompl::base::State *state)
     {
-        const Vertex v = boost::add_vertex(RoadmapVertex{si_->cloneState(state)}, graph_);
+        const Vertex v = boost::add_vertex(RoadmapVertex{states_.copy(state)}, graph_);
         // A list that grew from empty to a vertex's degree reallocated about
         // log2(degree) times.
         graph_.m_vertices[v].m_out_edges.reserve(expectedDegree_);
@@ -44,6 +38,7 @@ namespace ctopprm
     {
         // Boost.Graph offers no reserve; m_vertices and m_edges are the public
         // vertex and edge vectors of its vecS graphs.
+        states_.reserve(vertices);
         reserveMore(graph_.m_vertices, vertices);
         reserveMore(graph_.m_edges, edges);
         if (vertices > 0)

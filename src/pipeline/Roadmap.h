@@ -6,6 +6,7 @@
 
 #include <ctopprm/PlannerStatistics.h>
 
+#include "pipeline/StateArena.h"
 #include "pipeline/StateDistance.h"
 
 #include <boost/graph/adjacency_list.hpp>
@@ -42,7 +43,6 @@ namespace ctopprm
     public:
         /// A roadmap of the two vertices \p start and \p goal (copied).
         Roadmap(ompl::base::SpaceInformationPtr si, const ompl::base::State *start, const ompl::base::State *goal);
-        ~Roadmap();
         Roadmap(const Roadmap &) = delete;
         Roadmap &operator=(const Roadmap &) = delete;
 
@@ -68,6 +68,7 @@ namespace ctopprm
 
     private:
         ompl::base::SpaceInformationPtr si_;
+        StateArena states_;
         const StateDistance distance_; ///< an edge's length, to the bit si_->distance()'s
         RoadmapGraph graph_;
         std::size_t expectedDegree_{0}; ///< of a vertex added, from the last reserve()
