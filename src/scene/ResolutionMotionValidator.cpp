@@ -1,5 +1,6 @@
 #include <ctopprm/scene/ResolutionMotionValidator.h>
 
+#include "pipeline/StateBounds.h"
 #include "scene/StateHull.h"
 
 #include <ompl/base/SpaceInformation.h>
@@ -22,6 +23,7 @@ namespace ctopprm::scene
         , position_(position)
         , resolution_(resolution)
         , inflation_(inflation)
+        , plainBounds_(plainRealVectorBounds(*si))
     {
         if (!(resolution > 0.0 && std::isfinite(resolution)))
             throw std::invalid_argument("ResolutionMotionValidator: the resolution must be positive and finite, got " +
@@ -55,7 +57,7 @@ namespace ctopprm::scene
     std::size_t ResolutionMotionValidator::firstBlocked(const ompl::base::State *s1, const ompl::base::State *s2,
                                                         const std::vector<std::pair<double, double>> &spheres) const
     {
-        if (!si_->satisfiesBounds(s1) || !si_->satisfiesBounds(s2))
+        if (!satisfiesBounds(*si_, plainBounds_, s1) || !satisfiesBounds(*si_, plainBounds_, s2))
             return 0;
         const Eigen::Vector3d a = position_(s1);
         const Eigen::Vector3d b = position_(s2);
@@ -67,8 +69,8 @@ namespace ctopprm::scene
 
     bool ResolutionMotionValidator::checkHull(const ompl::base::State *const *states, std::size_t count) const
     {
-        return stateHullFree(*si_, *world_, position_, states, count, std::max(robotRadius_, interiorRadius_),
-                             "ResolutionMotionValidator::checkHull");
+        return stateHullFree(*si_, plainBounds_, *world_, position_, states, count,
+                             std::max(robotRadius_, interiorRadius_), "ResolutionMotionValidator::checkHull");
     }
 
     bool ResolutionMotionValidator::checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const

@@ -2,6 +2,8 @@
 
 #include "scene/HullDistance.h"
 
+#include "pipeline/StateBounds.h"
+
 #include <ctopprm/HullValidator.h>
 
 #include <array>
@@ -12,9 +14,9 @@ namespace ctopprm::scene
 {
     static_assert(HullValidator::maxStates <= maxHullPoints, "every hull a validator is asked about fits the world's");
 
-    bool stateHullFree(const ompl::base::SpaceInformation &si, const CollisionWorld &world,
-                       const RobotPosition &position, const ompl::base::State *const *states, std::size_t count,
-                       double radius, const char *caller)
+    bool stateHullFree(const ompl::base::SpaceInformation &si, const ompl::base::RealVectorBounds *plainBounds,
+                       const CollisionWorld &world, const RobotPosition &position,
+                       const ompl::base::State *const *states, std::size_t count, double radius, const char *caller)
     {
         if (count == 0 || count > HullValidator::maxStates)
             throw std::invalid_argument(std::string(caller) + ": " + std::to_string(count) + " states, expected 1 to " +
@@ -22,7 +24,7 @@ namespace ctopprm::scene
         std::array<Eigen::Vector3d, HullValidator::maxStates> points;
         for (std::size_t i = 0; i < count; ++i)
         {
-            if (!si.satisfiesBounds(states[i]))
+            if (!satisfiesBounds(si, plainBounds, states[i]))
                 return false;
             points[i] = position(states[i]);
         }

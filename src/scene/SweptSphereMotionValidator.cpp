@@ -26,7 +26,7 @@ namespace ctopprm::scene
 
     bool SweptSphereMotionValidator::checkHull(const ompl::base::State *const *states, std::size_t count) const
     {
-        return stateHullFree(*si_, *world_, position_, states, count, robotRadius_,
+        return stateHullFree(*si_, plainBounds_, *world_, position_, states, count, robotRadius_,
                              "SweptSphereMotionValidator::checkHull");
     }
 

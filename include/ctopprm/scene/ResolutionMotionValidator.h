@@ -5,6 +5,7 @@
 #include <ctopprm/scene/RobotPosition.h>
 
 #include <ompl/base/MotionValidator.h>
+#include <ompl/base/spaces/RealVectorBounds.h>
 
 #include <memory>
 #include <utility>
@@ -67,5 +68,6 @@ namespace ctopprm::scene
         RobotPosition position_;
         double resolution_;
         Inflation inflation_;
+        const ompl::base::RealVectorBounds *plainBounds_; ///< for the bounds test without a virtual call
     };
 } // namespace ctopprm::scene
