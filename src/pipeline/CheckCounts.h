@@ -21,10 +21,17 @@ namespace ctopprm
         std::uint64_t hulls{0};
     };
 
+/// A thread-local variable at a fixed offset from the thread pointer, read
+/// and bumped in one instruction: in a shared library the default model calls
+/// __tls_get_addr at every use, a call a check (2 % of a building solve;
+/// docs/benchmarks.md, "Session 27"). A program that loads the library with
+/// dlopen() takes the few bytes from the static TLS reserve glibc keeps for it.
+#define CTOPPRM_FAST_THREAD_LOCAL thread_local __attribute__((tls_model("initial-exec")))
+
     /// This thread's counts since it started.
     inline CheckCounts &threadCheckCounts()
     {
-        thread_local CheckCounts counts;
+        CTOPPRM_FAST_THREAD_LOCAL CheckCounts counts;
         return counts;
     }
 
@@ -43,9 +50,9 @@ namespace ctopprm
     /// at the same address is never taken for it.
     template <typename Interface, typename Base> const Interface *interfaceOf(const std::shared_ptr<Base> &owner)
     {
-        thread_local std::weak_ptr<Base> last;
-        thread_local const Base *lastObject = nullptr;
-        thread_local const Interface *cast = nullptr;
+        CTOPPRM_FAST_THREAD_LOCAL std::weak_ptr<Base> last;
+        CTOPPRM_FAST_THREAD_LOCAL const Base *lastObject = nullptr;
+        CTOPPRM_FAST_THREAD_LOCAL const Interface *cast = nullptr;
         if (owner.get() != lastObject || last.owner_before(owner) || owner.owner_before(last))
         {
             last = owner;
