@@ -67,11 +67,43 @@ namespace ctopprm
         const double halfN = static_cast<double>(n) / 2.0;
         const double unitBall = std::pow(boost::math::constants::pi<double>(), halfN) / std::tgamma(halfN + 1.0);
         const double volume = unitBall * e.transverseRadius * std::pow(e.conjugateRadius, static_cast<double>(n - 1));
-        const double boundsVolume = space->as<ompl::base::RealVectorStateSpace>()->getBounds().getVolume();
+        const auto &bounds = space->as<ompl::base::RealVectorStateSpace>()->getBounds();
+        const double boundsVolume = bounds.getVolume();
         sampleBounds_ = boundsVolume < volume;
         regionMeasure_ = std::min(boundsVolume, volume);
         ellipsoid_ = std::move(e);
+        boundsInside_ = sampleBounds_ && boundsWellInside(bounds);
         ball_.resize(n);
+        return true;
+    }
+
+    bool SeededSampler::boundsWellInside(const ompl::base::RealVectorBounds &bounds) const
+    {
+        // Both are convex, so the box is inside when its corners are. The
+        // margin is far above the rounding of the test and of a draw, so
+        // every draw in the box would pass the test.
+        const auto &e = *ellipsoid_;
+        const std::size_t n = e.centre.size();
+        if (n > maxCornerDimension)
+            return false;
+        double scale = 2.0 * e.transverseRadius;
+        for (std::size_t i = 0; i < n; ++i)
+            for (const double x : {bounds.low[i], bounds.high[i], e.focus1[i], e.focus2[i]})
+                scale = std::max(scale, std::abs(x));
+        const double margin = 1e-9 * scale;
+        for (std::size_t mask = 0; mask < (std::size_t{1} << n); ++mask)
+        {
+            double d1 = 0.0;
+            double d2 = 0.0;
+            for (std::size_t i = 0; i < n; ++i)
+            {
+                const double x = (mask >> i) & 1U ? bounds.high[i] : bounds.low[i];
+                d1 += (x - e.focus1[i]) * (x - e.focus1[i]);
+                d2 += (x - e.focus2[i]) * (x - e.focus2[i]);
+            }
+            if (!(std::sqrt(d1) + std::sqrt(d2) <= 2.0 * e.transverseRadius - margin))
+                return false;
+        }
         return true;
     }
 
@@ -83,7 +115,7 @@ namespace ctopprm
             if (sampleBounds_)
             {
                 sampleUniform(si_->getStateSpace().get(), out);
-                return insideEllipsoid(values);
+                return boundsInside_ || insideEllipsoid(values);
             }
             sampleEllipsoid(values);
             return si_->satisfiesBounds(out);

@@ -5,7 +5,9 @@
 
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/StateSampler.h>
+#include <ompl/base/spaces/RealVectorBounds.h>
 
+#include <cstddef>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -52,6 +54,10 @@ namespace ctopprm
         void sampleUniform(const ompl::base::StateSpace *space, ompl::base::State *out);
         void sampleEllipsoid(double *out);
         bool insideEllipsoid(const double *x) const;
+        /// Whether the whole of \p bounds lies inside the ellipsoid by a margin.
+        bool boundsWellInside(const ompl::base::RealVectorBounds &bounds) const;
+        /// The most dimensions whose 2^n corners boundsWellInside() tries.
+        static constexpr std::size_t maxCornerDimension = 16;
 
         /// The informed set: points whose distances to the two foci sum to at
         /// most 2 transverseRadius; an ellipsoid of that radius along the
@@ -72,6 +78,10 @@ namespace ctopprm
         ompl::base::StateSamplerPtr fallback_;
         std::optional<Ellipsoid> ellipsoid_;
         bool sampleBounds_{false}; ///< the bounds are the smaller: draw in them, reject outside the ellipsoid
+        /// The bounds lie inside the ellipsoid, so no draw in them is
+        /// rejected (on windows-1-3-1 none of 10,500 a solve was): the test
+        /// is left out. The informed set is then the whole space.
+        bool boundsInside_{false};
         std::vector<double> ball_; ///< a draw in the unit ball, kept to allocate nothing per draw
         double regionMeasure_;
     };

@@ -146,6 +146,50 @@ TEST(SeededSampler, InformedSamplesAreUniformWhereTheBoundsCutTheEllipse)
     EXPECT_NEAR(left, 0.5, 0.02);
 }
 
+TEST(SeededSampler, InformedSamplesAreTheUniformOnesWhenTheEllipseHoldsTheBounds)
+{
+    // The 10 x 2 strip's corners lie 10.298 from the foci (2, 1) and (8, 1)
+    // together: at length 10.4 the ellipse holds the whole strip, every draw
+    // is kept and the draws are the uniform sampler's.
+    const auto si = test::planarWorld(10, 2, {});
+    const auto ends = test::polyline(si, {{2, 1}, {8, 1}});
+    SeededSampler informed(si, 4);
+    ASSERT_TRUE(informed.setInformed(ends.getState(0), ends.getState(1), 10.4));
+    SeededSampler uniform(si, 4);
+    ompl::base::State *a = si->allocState();
+    ompl::base::State *b = si->allocState();
+    for (int i = 0; i < 2000; ++i)
+    {
+        ASSERT_TRUE(informed.sample(a));
+        uniform.sample(b);
+        ASSERT_TRUE(si->equalStates(a, b)) << "draw " << i;
+    }
+    si->freeState(a);
+    si->freeState(b);
+}
+
+TEST(SeededSampler, InformedSamplesLeaveOutTheCornersTheEllipseMisses)
+{
+    // At length 10.2 the strip's corners stick out of the ellipse: the draws
+    // there are rejected and every kept one lies in the ellipse.
+    const auto si = test::planarWorld(10, 2, {});
+    auto inEllipse = [](double x, double y) { return std::hypot(x - 2, y - 1) + std::hypot(x - 8, y - 1) <= 10.2; };
+    int cells = 0;
+    int inside = 0;
+    for (int i = 0; i < 1000; ++i)
+        for (int j = 0; j < 200; ++j)
+        {
+            ++cells;
+            inside += inEllipse((i + 0.5) / 100.0, (j + 0.5) / 100.0);
+        }
+    ASSERT_LT(inside, cells);
+    const auto [accepted, corner] =
+        informedFractions(si, {2, 1}, {8, 1}, 10.2, 40000, [](double x, double y) { return x < 0.5 && y < 0.5; });
+    EXPECT_LT(accepted, 1.0);
+    EXPECT_NEAR(accepted, static_cast<double>(inside) / cells, 0.005);
+    EXPECT_GT(corner, 0.0);
+}
+
 TEST(SeededSampler, RegionMeasureIsTheSmallerOfTheEllipseAndTheBounds)
 {
     const auto si = test::planarWorld(10, 10, {});
