@@ -124,25 +124,36 @@ TEST(SeededSampler, InformedSamplesAreUniformInAnEllipseInsideTheBounds)
                 0.02);
 }
 
+namespace
+{
+    /// The share of the 10 x 2 strip inside the ellipse with foci (2, 1) and
+    /// (8, 1) and length \p length, counted on a fine grid.
+    double stripShareInEllipse(double length)
+    {
+        int cells = 0;
+        int inside = 0;
+        for (int i = 0; i < 1000; ++i)
+            for (int j = 0; j < 200; ++j)
+            {
+                const double x = (i + 0.5) / 100.0;
+                const double y = (j + 0.5) / 100.0;
+                ++cells;
+                inside += std::hypot(x - 2, y - 1) + std::hypot(x - 8, y - 1) <= length;
+            }
+        return static_cast<double>(inside) / cells;
+    }
+} // namespace
+
 TEST(SeededSampler, InformedSamplesAreUniformWhereTheBoundsCutTheEllipse)
 {
     // A 10 x 2 strip and foci (2, 1), (8, 1) with length 8: the ellipse (area
     // 33) is larger than the strip (20), so the strip is drawn and the ellipse
     // rejects. The kept fraction is the area of their intersection over the
-    // strip's, counted here on a fine grid.
+    // strip's.
     const auto si = test::planarWorld(10, 2, {});
-    auto inEllipse = [](double x, double y) { return std::hypot(x - 2, y - 1) + std::hypot(x - 8, y - 1) <= 8.0; };
-    int cells = 0;
-    int inside = 0;
-    for (int i = 0; i < 1000; ++i)
-        for (int j = 0; j < 200; ++j)
-        {
-            ++cells;
-            inside += inEllipse((i + 0.5) / 100.0, (j + 0.5) / 100.0);
-        }
     const auto [accepted, left] =
         informedFractions(si, {2, 1}, {8, 1}, 8.0, 20000, [](double x, double) { return x < 5; });
-    EXPECT_NEAR(accepted, static_cast<double>(inside) / cells, 0.01);
+    EXPECT_NEAR(accepted, stripShareInEllipse(8.0), 0.01);
     EXPECT_NEAR(left, 0.5, 0.02);
 }
 
@@ -173,20 +184,12 @@ TEST(SeededSampler, InformedSamplesLeaveOutTheCornersTheEllipseMisses)
     // At length 10.2 the strip's corners stick out of the ellipse: the draws
     // there are rejected and every kept one lies in the ellipse.
     const auto si = test::planarWorld(10, 2, {});
-    auto inEllipse = [](double x, double y) { return std::hypot(x - 2, y - 1) + std::hypot(x - 8, y - 1) <= 10.2; };
-    int cells = 0;
-    int inside = 0;
-    for (int i = 0; i < 1000; ++i)
-        for (int j = 0; j < 200; ++j)
-        {
-            ++cells;
-            inside += inEllipse((i + 0.5) / 100.0, (j + 0.5) / 100.0);
-        }
-    ASSERT_LT(inside, cells);
+    const double share = stripShareInEllipse(10.2);
+    ASSERT_LT(share, 1.0);
     const auto [accepted, corner] =
         informedFractions(si, {2, 1}, {8, 1}, 10.2, 40000, [](double x, double y) { return x < 0.5 && y < 0.5; });
     EXPECT_LT(accepted, 1.0);
-    EXPECT_NEAR(accepted, static_cast<double>(inside) / cells, 0.005);
+    EXPECT_NEAR(accepted, share, 0.005);
     EXPECT_GT(corner, 0.0);
 }
 
