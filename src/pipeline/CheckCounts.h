@@ -23,9 +23,10 @@ namespace ctopprm
 
 /// A thread-local variable at a fixed offset from the thread pointer, read
 /// and bumped in one instruction: in a shared library the default model calls
-/// __tls_get_addr at every use, a call a check (2 % of a building solve;
-/// docs/benchmarks.md, "Session 27"). A program that loads the library with
-/// dlopen() takes the few bytes from the static TLS reserve glibc keeps for it.
+/// __tls_get_addr at every use, a call a check (windows-1-3-1's roadmap stage
+/// 1.230 -> 1.218 ms without it; docs/benchmarks.md, "Session 27"). A program
+/// that loads the library with dlopen() takes the few bytes from the static
+/// TLS reserve glibc keeps for it.
 #define CTOPPRM_FAST_THREAD_LOCAL thread_local __attribute__((tls_model("initial-exec")))
 
     /// This thread's counts since it started.

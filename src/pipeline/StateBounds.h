@@ -23,9 +23,9 @@ namespace ctopprm
     /// si.satisfiesBounds(state), to the bit, given \p plainBounds =
     /// plainRealVectorBounds(si): R^n tested here as OMPL tests it (each
     /// coordinate within the machine epsilon of its bounds), any other space
-    /// asked. Every draw, state check and motion check asks it, and the
-    /// virtual call with its loop was a twentieth of windows-1-3-1's roadmap
-    /// stage.
+    /// asked. The scene's validators ask it of every state, of both ends of
+    /// every motion and of every hull's states, and the virtual call with its
+    /// loop was a twentieth of windows-1-3-1's roadmap stage in a profile.
     inline bool satisfiesBounds(const ompl::base::SpaceInformation &si, const ompl::base::RealVectorBounds *plainBounds,
                                 const ompl::base::State *state)
     {
