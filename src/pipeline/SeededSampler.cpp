@@ -91,17 +91,12 @@ namespace ctopprm
             for (const double x : {bounds.low[i], bounds.high[i], e.focus1[i], e.focus2[i]})
                 scale = std::max(scale, std::abs(x));
         const double margin = 1e-9 * scale;
+        std::vector<double> corner(n);
         for (std::size_t mask = 0; mask < (std::size_t{1} << n); ++mask)
         {
-            double d1 = 0.0;
-            double d2 = 0.0;
             for (std::size_t i = 0; i < n; ++i)
-            {
-                const double x = (mask >> i) & 1U ? bounds.high[i] : bounds.low[i];
-                d1 += (x - e.focus1[i]) * (x - e.focus1[i]);
-                d2 += (x - e.focus2[i]) * (x - e.focus2[i]);
-            }
-            if (!(std::sqrt(d1) + std::sqrt(d2) <= 2.0 * e.transverseRadius - margin))
+                corner[i] = (mask >> i) & 1U ? bounds.high[i] : bounds.low[i];
+            if (!(focalDistanceSum(corner.data()) <= 2.0 * e.transverseRadius - margin))
                 return false;
         }
         return true;
@@ -205,7 +200,7 @@ namespace ctopprm
             out[i] = e.centre[i] + e.conjugateRadius * ball_[i] + stretch * e.axis[i];
     }
 
-    bool SeededSampler::insideEllipsoid(const double *x) const
+    double SeededSampler::focalDistanceSum(const double *x) const
     {
         const auto &e = *ellipsoid_;
         double d1 = 0.0;
@@ -215,7 +210,12 @@ namespace ctopprm
             d1 += (x[i] - e.focus1[i]) * (x[i] - e.focus1[i]);
             d2 += (x[i] - e.focus2[i]) * (x[i] - e.focus2[i]);
         }
-        return std::sqrt(d1) + std::sqrt(d2) <= 2.0 * e.transverseRadius;
+        return std::sqrt(d1) + std::sqrt(d2);
+    }
+
+    bool SeededSampler::insideEllipsoid(const double *x) const
+    {
+        return focalDistanceSum(x) <= 2.0 * ellipsoid_->transverseRadius;
     }
 
     void SeededSampler::sampleUniform(const ompl::base::StateSpace *space, ompl::base::State *out)

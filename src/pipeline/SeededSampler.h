@@ -53,6 +53,8 @@ namespace ctopprm
     private:
         void sampleUniform(const ompl::base::StateSpace *space, ompl::base::State *out);
         void sampleEllipsoid(double *out);
+        /// The distances from \p x to the ellipsoid's two foci, summed.
+        double focalDistanceSum(const double *x) const;
         bool insideEllipsoid(const double *x) const;
         /// Whether the whole of \p bounds lies inside the ellipsoid by a margin.
         bool boundsWellInside(const ompl::base::RealVectorBounds &bounds) const;
