@@ -123,61 +123,130 @@ namespace ctopprm
         /// enough to tell which kept paths run beside a candidate.
         constexpr std::size_t profileSamples = 16;
 
-        /// Writes \p path's profile into \p profile, whose states are reused:
-        /// most candidates' profiles are needed only while they are asked.
-        void writeProfile(const ompl::geometric::PathGeometric &path, ompl::geometric::PathGeometric &profile)
+        /// The kept paths' profiles and one candidate's, and the distances
+        /// between them: the sum of the distances between two profiles'
+        /// states at equal fractions. In OMPL's R^n space the profiles are
+        /// plain coordinates side by side, summed as StateDistance sums
+        /// them (to the bit): the profiles' work was a twentieth of a poles
+        /// solve's instructions, most of it reading states through their
+        /// paths and pointers (side by side: -2.2 % instructions, -1 % time;
+        /// docs/benchmarks.md, "Session 28"). Any other space keeps states
+        /// and asks the space.
+        class Profiles
         {
-            const auto &si = path.getSpaceInformation();
-            auto &states = profile.getStates();
-            const std::size_t count = path.getStateCount() == 0 ? 0 : profileSamples;
-            for (; states.size() > count; states.pop_back())
-                si->freeState(states.back());
-            while (states.size() < count)
-                states.push_back(si->allocState());
-            if (count == 0)
-                return;
-            const ArcLengthSamples samples(path, profileSamples);
-            for (std::size_t k = 0; k < count; ++k)
-                samples.state(k, states[k]);
-        }
+        public:
+            explicit Profiles(const ompl::base::SpaceInformationPtr &si)
+                : si_(si)
+                , dimension_(isPlainRealVectorSpace(*si->getStateSpace()) ? si->getStateDimension() : 0)
+                , distance_(*si)
+                , candidate_(si)
+                , scratch_(si->allocState())
+            {}
+            ~Profiles() { si_->freeState(scratch_); }
+            Profiles(const Profiles &) = delete;
+            Profiles &operator=(const Profiles &) = delete;
 
-        /// The sum of the distances between two profiles' states at equal
-        /// fractions, or a part of it past \p beyond: the sum is then past
-        /// it too (every term is at least 0).
-        double profileDistance(const ompl::geometric::PathGeometric &a, const ompl::geometric::PathGeometric &b,
-                               const StateDistance &distance, double beyond)
-        {
-            if (a.getStateCount() != b.getStateCount())
-                return std::numeric_limits<double>::infinity();
-            double sum = 0.0;
-            for (unsigned int k = 0; k < a.getStateCount() && !(sum > beyond); ++k)
-                sum += distance(a.getState(k), b.getState(k));
-            return sum;
-        }
+            std::size_t size() const { return keptCounts_.size(); }
+
+            /// Makes \p path's profile the candidate's (none for a path of no states).
+            void writeCandidate(const ompl::geometric::PathGeometric &path)
+            {
+                candidateCount_ = path.getStateCount() == 0 ? 0 : profileSamples;
+                if (candidateCount_ == 0)
+                    return;
+                const ArcLengthSamples samples(path, profileSamples);
+                if (dimension_ == 0)
+                {
+                    auto &states = candidate_.getStates();
+                    while (states.size() < profileSamples)
+                        states.push_back(si_->allocState());
+                    for (std::size_t k = 0; k < profileSamples; ++k)
+                        samples.state(k, states[k]);
+                    return;
+                }
+                coordinates_.resize(profileSamples * dimension_);
+                const double *values = scratch_->as<ompl::base::RealVectorStateSpace::StateType>()->values;
+                for (std::size_t k = 0; k < profileSamples; ++k)
+                {
+                    samples.state(k, scratch_);
+                    std::copy(values, values + dimension_,
+                              coordinates_.begin() + static_cast<std::ptrdiff_t>(k * dimension_));
+                }
+            }
+
+            /// Keeps the candidate's profile, as kept profile size() - 1.
+            void keepCandidate()
+            {
+                keptCounts_.push_back(candidateCount_);
+                keptStarts_.push_back(keptCoordinates_.size());
+                if (dimension_ != 0)
+                    keptCoordinates_.insert(keptCoordinates_.end(), coordinates_.begin(),
+                                            coordinates_.begin() +
+                                                static_cast<std::ptrdiff_t>(candidateCount_ * dimension_));
+                else
+                {
+                    keptPaths_.emplace_back(si_);
+                    for (std::size_t k = 0; k < candidateCount_; ++k)
+                        keptPaths_.back().append(candidate_.getState(static_cast<unsigned int>(k)));
+                }
+            }
+
+            /// The distance between the candidate's profile and kept profile
+            /// \p k, or a part of it past \p beyond: the sum is then past it
+            /// too (every term is at least 0).
+            double distance(std::size_t k, double beyond) const
+            {
+                if (keptCounts_[k] != candidateCount_)
+                    return std::numeric_limits<double>::infinity();
+                double sum = 0.0;
+                if (dimension_ == 0)
+                {
+                    const auto &kept = keptPaths_[k];
+                    for (unsigned int s = 0; s < candidateCount_ && !(sum > beyond); ++s)
+                        sum += distance_(candidate_.getState(s), kept.getState(s));
+                    return sum;
+                }
+                const double *x = coordinates_.data();
+                const double *y = keptCoordinates_.data() + keptStarts_[k];
+                for (std::size_t s = 0; s < candidateCount_ && !(sum > beyond); ++s, x += dimension_, y += dimension_)
+                    sum += plainDistance(x, y, dimension_);
+                return sum;
+            }
+
+        private:
+            ompl::base::SpaceInformationPtr si_;
+            unsigned int dimension_; ///< of the R^n space; 0 for any other
+            StateDistance distance_;
+            std::size_t candidateCount_{0};
+            std::vector<double> coordinates_;          ///< the candidate's, in R^n
+            ompl::geometric::PathGeometric candidate_; ///< the candidate's states, in any other space
+            ompl::base::State *scratch_;
+            std::vector<std::size_t> keptCounts_;
+            std::vector<std::size_t> keptStarts_; ///< where each kept profile's coordinates begin, in R^n
+            std::vector<double> keptCoordinates_;
+            std::vector<ompl::geometric::PathGeometric> keptPaths_;
+        };
 
         /// Into \p nearest (emptied first), (profile distance, index) of the
-        /// \p count kept paths nearest \p profile, nearest first, ties by
-        /// index; kept path k is left out when \p leftOut(k). A sum is
-        /// stopped once it is past the count-th nearest found so far: most
-        /// of the kept paths are far from a candidate (on the poles the
+        /// \p count kept profiles nearest the candidate's, nearest first,
+        /// ties by index; kept profile k is left out when \p leftOut(k). A
+        /// sum is stopped once it is past the count-th nearest found so far:
+        /// most of the kept paths are far from a candidate (on the poles the
         /// search's own instructions fell by a sixth).
         template <typename LeftOut>
-        void nearestProfiles(const ompl::geometric::PathGeometric &profile,
-                             const std::vector<ompl::geometric::PathGeometric> &keptProfiles, std::size_t count,
-                             const LeftOut &leftOut, const StateDistance &distance,
+        void nearestProfiles(const Profiles &profiles, std::size_t count, const LeftOut &leftOut,
                              std::vector<std::pair<double, std::size_t>> &nearest)
         {
             nearest.clear();
             if (count == 0)
                 return;
-            for (std::size_t k = 0; k < keptProfiles.size(); ++k)
+            for (std::size_t k = 0; k < profiles.size(); ++k)
             {
                 if (leftOut(k))
                     continue;
                 const bool full = nearest.size() == count;
                 const double beyond = full ? nearest.back().first : std::numeric_limits<double>::infinity();
-                const std::pair<double, std::size_t> entry{profileDistance(profile, keptProfiles[k], distance, beyond),
-                                                           k};
+                const std::pair<double, std::size_t> entry{profiles.distance(k, beyond), k};
                 if (full && !(entry < nearest.back()))
                     continue;
                 if (full)
@@ -285,14 +354,8 @@ namespace ctopprm
             };
             std::vector<std::optional<Outcome>> outcome(candidates.size());
             std::vector<std::size_t> kept;
-            std::vector<ompl::geometric::PathGeometric> keptProfiles;
-            keptProfiles.reserve(candidates.size());
-            // One profile's states for every candidate asked, copied when
-            // kept (on the poles a sixth of a solve's state copies were
-            // candidates' profiles).
-            std::optional<ompl::geometric::PathGeometric> profile;
+            std::optional<Profiles> profiles;
             std::optional<StatePool> checkStates; ///< the UVD checks' scratch states
-            std::optional<StateDistance> distance;
             std::vector<std::pair<double, std::size_t>> nearest;
             for (const auto index : order)
             {
@@ -304,17 +367,15 @@ namespace ctopprm
                     same = first->joined ? *first->joined : kept.size() - 1;
                 else
                 {
-                    if (!profile)
+                    if (!profiles)
                     {
-                        profile.emplace(candidate.path.getSpaceInformation());
+                        profiles.emplace(candidate.path.getSpaceInformation());
                         checkStates.emplace(candidate.path.getSpaceInformation());
-                        distance.emplace(*candidate.path.getSpaceInformation());
                     }
-                    writeProfile(candidate.path, *profile);
+                    profiles->writeCandidate(candidate.path);
                     nearestProfiles(
-                        *profile, keptProfiles, walkNearest,
-                        [&](std::size_t k) { return candidate.earlier && candidates[kept[k]].earlier; }, *distance,
-                        nearest);
+                        *profiles, walkNearest,
+                        [&](std::size_t k) { return candidate.earlier && candidates[kept[k]].earlier; }, nearest);
                     for (auto tried = nearest.begin(); tried != nearest.end(); ++tried)
                     {
                         const std::size_t k = tried->second;
@@ -334,7 +395,7 @@ namespace ctopprm
                     if (!same)
                     {
                         kept.push_back(index);
-                        keptProfiles.push_back(*profile);
+                        profiles->keepCandidate();
                     }
                 }
                 if (same)

@@ -125,6 +125,34 @@ TEST(PathFiltering, AsksOnlyTheNearestKeptPathsItIsToldTo)
     }
 }
 
+TEST(PathFiltering, ACandidateIsAskedOfTheKeptPathNearestIt)
+{
+    // The boxes of AsksOnlyTheNearestKeptPathsItIsToldTo, and a second path
+    // above them: shortest first, middle and highNear are kept, low is asked
+    // of middle (its nearest) and kept, and high of highNear (its nearest,
+    // not middle), into which it deforms. In OMPL's R^2 the profiles are
+    // plain coordinates; in a subclass of it, states the space measures.
+    class Subclassed : public ompl::base::RealVectorStateSpace
+    {
+    public:
+        Subclassed() : RealVectorStateSpace(2) {}
+    };
+    for (const bool subclassed : {false, true})
+    {
+        const auto si = test::planarWorld(8, 8, {{2, 2, 6, 3}, {2, 5, 6, 6}}, 0.0005,
+                                          subclassed ? std::make_shared<Subclassed>() : nullptr);
+        const auto middle = test::polyline(si, {{1, 4}, {7, 4}});
+        const auto highNear = test::polyline(si, {{1, 4}, {2, 6.8}, {6, 6.8}, {7, 4}});
+        const auto low = test::polyline(si, {{1, 4}, {1.5, 1}, {6.5, 1}, {7, 4}});
+        const auto high = test::polyline(si, {{1, 4}, {1.5, 7}, {6.5, 7}, {7, 4}});
+        PlannerStatistics statistics;
+        const auto kept = keepDistinct({high, low, highNear, middle}, 0.05, never, statistics, 1);
+        ASSERT_EQ(kept.size(), 3u) << (subclassed ? "subclassed space" : "R^2");
+        EXPECT_NEAR(kept[1].length(), highNear.length(), 1e-12);
+        EXPECT_EQ(statistics[Statistic::uvdChecks], 3.0);
+    }
+}
+
 TEST(PathFiltering, ACopyJoinsWhatItsFirstTwinJoinedUnasked)
 {
     const auto si = world();
