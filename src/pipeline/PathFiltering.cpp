@@ -9,6 +9,7 @@
 #include "pipeline/StatePool.h"
 
 #include <algorithm>
+#include <deque>
 #include <limits>
 #include <numeric>
 #include <optional>
@@ -129,9 +130,9 @@ namespace ctopprm
         /// plain coordinates side by side, summed as StateDistance sums
         /// them (to the bit): the profiles' work was a twentieth of a poles
         /// solve's instructions, most of it reading states through their
-        /// paths and pointers (side by side: -2.2 % instructions, -1 % time;
-        /// docs/benchmarks.md, "Session 28"). Any other space keeps states
-        /// and asks the space.
+        /// paths and pointers (side by side: -2.5 % of the instructions,
+        /// -1.6 % of the time; docs/benchmarks.md, "Session 28"). Any other
+        /// space keeps states and asks the space.
         class Profiles
         {
         public:
@@ -224,7 +225,9 @@ namespace ctopprm
             std::vector<std::size_t> keptCounts_;
             std::vector<std::size_t> keptStarts_; ///< where each kept profile's coordinates begin, in R^n
             std::vector<double> keptCoordinates_;
-            std::vector<ompl::geometric::PathGeometric> keptPaths_;
+            /// In any other space; a deque, as a vector growing would copy
+            /// every path (PathGeometric has no move constructor).
+            std::deque<ompl::geometric::PathGeometric> keptPaths_;
         };
 
         /// Into \p nearest (emptied first), (profile distance, index) of the
