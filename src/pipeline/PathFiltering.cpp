@@ -5,11 +5,12 @@
 #include "pipeline/PathSampling.h"
 #include "pipeline/PathShortening.h"
 #include "pipeline/SharedStatePaths.h"
+#include "pipeline/StateArena.h"
 #include "pipeline/StateDistance.h"
 #include "pipeline/StatePool.h"
 
 #include <algorithm>
-#include <deque>
+#include <array>
 #include <limits>
 #include <numeric>
 #include <optional>
@@ -126,24 +127,25 @@ namespace ctopprm
 
         /// The kept paths' profiles and one candidate's, and the distances
         /// between them: the sum of the distances between two profiles'
-        /// states at equal fractions. In OMPL's R^n space the profiles are
-        /// plain coordinates side by side, summed as StateDistance sums
-        /// them (to the bit): the profiles' work was a twentieth of a poles
-        /// solve's instructions, most of it reading states through their
-        /// paths and pointers (side by side: -2.5 % of the instructions,
-        /// -1.6 % of the time; docs/benchmarks.md, "Session 28"). Any other
-        /// space keeps states and asks the space.
+        /// states at equal fractions. The kept profiles' states are copies
+        /// in a StateArena (in R^n a block's coordinates side by side), read
+        /// in one array: the profiles' work was a twentieth of a poles
+        /// solve's instructions while each kept profile was a path of 16
+        /// cloned states, read through its path and their pointers
+        /// (docs/benchmarks.md, "Session 28").
         class Profiles
         {
         public:
-            explicit Profiles(const ompl::base::SpaceInformationPtr &si)
-                : si_(si)
-                , dimension_(isPlainRealVectorSpace(*si->getStateSpace()) ? si->getStateDimension() : 0)
-                , distance_(*si)
-                , candidate_(si)
-                , scratch_(si->allocState())
-            {}
-            ~Profiles() { si_->freeState(scratch_); }
+            explicit Profiles(const ompl::base::SpaceInformationPtr &si) : si_(si), distance_(*si), kept_(si)
+            {
+                for (auto &state : candidate_)
+                    state = si_->allocState();
+            }
+            ~Profiles()
+            {
+                for (auto *state : candidate_)
+                    si_->freeState(state);
+            }
             Profiles(const Profiles &) = delete;
             Profiles &operator=(const Profiles &) = delete;
 
@@ -156,40 +158,17 @@ namespace ctopprm
                 if (candidateCount_ == 0)
                     return;
                 const ArcLengthSamples samples(path, profileSamples);
-                if (dimension_ == 0)
-                {
-                    auto &states = candidate_.getStates();
-                    while (states.size() < profileSamples)
-                        states.push_back(si_->allocState());
-                    for (std::size_t k = 0; k < profileSamples; ++k)
-                        samples.state(k, states[k]);
-                    return;
-                }
-                coordinates_.resize(profileSamples * dimension_);
-                const double *values = scratch_->as<ompl::base::RealVectorStateSpace::StateType>()->values;
                 for (std::size_t k = 0; k < profileSamples; ++k)
-                {
-                    samples.state(k, scratch_);
-                    std::copy(values, values + dimension_,
-                              coordinates_.begin() + static_cast<std::ptrdiff_t>(k * dimension_));
-                }
+                    samples.state(k, candidate_[k]);
             }
 
             /// Keeps the candidate's profile, as kept profile size() - 1.
             void keepCandidate()
             {
                 keptCounts_.push_back(candidateCount_);
-                keptStarts_.push_back(keptCoordinates_.size());
-                if (dimension_ != 0)
-                    keptCoordinates_.insert(keptCoordinates_.end(), coordinates_.begin(),
-                                            coordinates_.begin() +
-                                                static_cast<std::ptrdiff_t>(candidateCount_ * dimension_));
-                else
-                {
-                    keptPaths_.emplace_back(si_);
-                    for (std::size_t k = 0; k < candidateCount_; ++k)
-                        keptPaths_.back().append(candidate_.getState(static_cast<unsigned int>(k)));
-                }
+                keptStarts_.push_back(keptStates_.size());
+                for (std::size_t k = 0; k < candidateCount_; ++k)
+                    keptStates_.push_back(kept_.copy(candidate_[k]));
             }
 
             /// The distance between the candidate's profile and kept profile
@@ -199,35 +178,22 @@ namespace ctopprm
             {
                 if (keptCounts_[k] != candidateCount_)
                     return std::numeric_limits<double>::infinity();
+                const ompl::base::State *const *kept = keptStates_.data() + keptStarts_[k];
                 double sum = 0.0;
-                if (dimension_ == 0)
-                {
-                    const auto &kept = keptPaths_[k];
-                    for (unsigned int s = 0; s < candidateCount_ && !(sum > beyond); ++s)
-                        sum += distance_(candidate_.getState(s), kept.getState(s));
-                    return sum;
-                }
-                const double *x = coordinates_.data();
-                const double *y = keptCoordinates_.data() + keptStarts_[k];
-                for (std::size_t s = 0; s < candidateCount_ && !(sum > beyond); ++s, x += dimension_, y += dimension_)
-                    sum += plainDistance(x, y, dimension_);
+                for (std::size_t s = 0; s < candidateCount_ && !(sum > beyond); ++s)
+                    sum += distance_(candidate_[s], kept[s]);
                 return sum;
             }
 
         private:
             ompl::base::SpaceInformationPtr si_;
-            unsigned int dimension_; ///< of the R^n space; 0 for any other
             StateDistance distance_;
+            std::array<ompl::base::State *, profileSamples> candidate_{};
             std::size_t candidateCount_{0};
-            std::vector<double> coordinates_;          ///< the candidate's, in R^n
-            ompl::geometric::PathGeometric candidate_; ///< the candidate's states, in any other space
-            ompl::base::State *scratch_;
+            StateArena kept_; ///< the kept profiles' states
+            std::vector<const ompl::base::State *> keptStates_;
             std::vector<std::size_t> keptCounts_;
-            std::vector<std::size_t> keptStarts_; ///< where each kept profile's coordinates begin, in R^n
-            std::vector<double> keptCoordinates_;
-            /// In any other space; a deque, as a vector growing would copy
-            /// every path (PathGeometric has no move constructor).
-            std::deque<ompl::geometric::PathGeometric> keptPaths_;
+            std::vector<std::size_t> keptStarts_; ///< where each kept profile's states begin in keptStates_
         };
 
         /// Into \p nearest (emptied first), (profile distance, index) of the

@@ -9,8 +9,8 @@
 
 namespace ctopprm
 {
-    /// Copies of states that live as long as the arena, for a roadmap's
-    /// vertices. In OMPL's R^n space (the class itself) they are made a block
+    /// Copies of states that live as long as the arena: a roadmap's
+    /// vertices, the filtering's kept profiles. In OMPL's R^n space (the class itself) they are made a block
     /// at a time, coordinates side by side: a state from
     /// SpaceInformation::cloneState() is two allocations and two frees, a
     /// thousand a windows roadmap, and its coordinates lie wherever the heap

@@ -18,26 +18,6 @@ namespace ctopprm
         return typeid(space) == typeid(ompl::base::RealVectorStateSpace);
     }
 
-    /// The Euclidean distance between the \p dimension coordinates at \p x
-    /// and at \p y, summed in OMPL's order (RealVectorStateSpace::distance),
-    /// the plane unrolled.
-    inline double plainDistance(const double *x, const double *y, unsigned int dimension)
-    {
-        const double d0 = x[0] - y[0];
-        double sum = d0 * d0;
-        if (dimension == 2)
-        {
-            const double d1 = x[1] - y[1];
-            return std::sqrt(sum + d1 * d1);
-        }
-        for (unsigned int i = 1; i < dimension; ++i)
-        {
-            const double d = x[i] - y[i];
-            sum += d * d;
-        }
-        return std::sqrt(sum);
-    }
-
     /// si.distance(a, b), to the bit, with OMPL's R^n space (the class
     /// RealVectorStateSpace itself, not a subclass that may measure otherwise)
     /// summed here as OMPL sums it: the filtering and the UVD check ask
@@ -54,8 +34,22 @@ namespace ctopprm
         {
             if (dimension_ == 0)
                 return si_.distance(a, b);
-            return plainDistance(a->as<ompl::base::RealVectorStateSpace::StateType>()->values,
-                                 b->as<ompl::base::RealVectorStateSpace::StateType>()->values, dimension_);
+            const double *x = a->as<ompl::base::RealVectorStateSpace::StateType>()->values;
+            const double *y = b->as<ompl::base::RealVectorStateSpace::StateType>()->values;
+            // The planes and the building unrolled, in OMPL's order of the sum.
+            const double d0 = x[0] - y[0];
+            double sum = d0 * d0;
+            if (dimension_ == 2)
+            {
+                const double d1 = x[1] - y[1];
+                return std::sqrt(sum + d1 * d1);
+            }
+            for (unsigned int i = 1; i < dimension_; ++i)
+            {
+                const double d = x[i] - y[i];
+                sum += d * d;
+            }
+            return std::sqrt(sum);
         }
 
     private:

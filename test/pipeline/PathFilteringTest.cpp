@@ -130,8 +130,8 @@ TEST(PathFiltering, ACandidateIsAskedOfTheKeptPathNearestIt)
     // The boxes of AsksOnlyTheNearestKeptPathsItIsToldTo, and a second path
     // above them: shortest first, middle and highNear are kept, low is asked
     // of middle (its nearest) and kept, and high of highNear (its nearest,
-    // not middle), into which it deforms. In OMPL's R^2 the profiles are
-    // plain coordinates; in a subclass of it, states the space measures.
+    // not middle), into which it deforms. In OMPL's R^2 the profiles'
+    // distances are summed inline; in a subclass of it, the space measures.
     class Subclassed : public ompl::base::RealVectorStateSpace
     {
     public:
