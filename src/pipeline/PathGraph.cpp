@@ -18,40 +18,58 @@ namespace ctopprm
         /// keeps the shortest ones, not those of the first branches tried (a
         /// depth-first search capped at 500 paths on the poles kept few
         /// classes). That least length never falls as a partial path grows.
+        ///
+        /// The paths through one vertex twice continue from the partial
+        /// paths the simple ones left, so no simple partial path is extended
+        /// twice: searched again from the start, they made the first
+        /// search's partial paths once more (poles2: 1,124 partial paths
+        /// after the first search's 952, medians of 30 runs; its search 0.38
+        /// -> 0.35 ms, the building's 0.36 -> 0.27; docs/benchmarks.md,
+        /// "Session 29").
         class Search
         {
         public:
-            Search(const PathGraph &graph, double maxLength, const ompl::base::PlannerTerminationCondition &ptc)
+            /// \p revisits: the vertices a path may pass twice, 0 or 1.
+            Search(const PathGraph &graph, double maxLength, int revisits,
+                   const ompl::base::PlannerTerminationCondition &ptc)
                 : graph_(graph.graph)
                 , paths_(graph)
                 , goal_(graph.goal)
                 , maxLength_(maxLength)
+                , revisits_(revisits)
                 , stop_(ptc, 64)
                 , distance_(graph.si ? std::make_optional<StateDistance>(*graph.si) : std::nullopt)
             {}
 
-            /// Appends to \p found the paths from \p start that pass exactly
-            /// \p revisits vertices twice, until \p found holds \p limit.
-            void run(std::size_t start, int revisits, std::size_t limit, std::vector<GraphPath> &found)
+            /// Appends to \p found the simple paths from \p start, until
+            /// \p found holds \p limit. Keeps, for passingOneVertexTwice(),
+            /// the extensions that pass a vertex twice.
+            void simplePaths(std::size_t start, std::size_t limit, std::vector<GraphPath> &found)
             {
-                open_.clear();
-                nodes_.clear();
                 beam_ = beamPerPath * std::max<std::size_t>(limit, 1);
                 const Node root{start, none, nullptr, 0.0, paths_.startState, 0};
                 push(root, remaining(root));
-                while (!open_.empty() && found.size() < limit && !stop_.fired())
+                search(0, limit, found);
+            }
+
+            /// Appends to \p found the paths that pass one vertex twice, until
+            /// \p found holds \p limit, from the extensions simplePaths() kept:
+            /// it extended every simple partial path within the bound unless
+            /// \p found is full, ptc fired, or the beam dropped it.
+            void passingOneVertexTwice(std::size_t limit, std::vector<GraphPath> &found)
+            {
+                open_.clear();
+                if (found.size() >= limit)
+                    return;
+                for (const auto &[atLeast, node] : passingTwice_)
                 {
-                    std::pop_heap(open_.begin(), open_.end(), later);
-                    const std::size_t at = open_.back().second;
-                    open_.pop_back();
-                    if (nodes_[at].vertex != goal_)
-                    {
-                        expand(at, revisits);
-                        trim();
-                    }
-                    else if (nodes_[at].revisits == revisits)
-                        found.push_back(path(at));
+                    nodes_.push_back(node);
+                    open_.emplace_back(atLeast, nodes_.size() - 1);
                 }
+                passingTwice_.clear();
+                std::make_heap(open_.begin(), open_.end(), later);
+                trim();
+                search(1, limit, found);
             }
 
         private:
@@ -72,6 +90,25 @@ namespace ctopprm
             using Entry = std::pair<double, std::size_t>;
 
             static bool later(const Entry &a, const Entry &b) { return a > b; }
+
+            /// Extends the partial paths of open_ that pass \p revisitsAllowed
+            /// vertices twice, best first, until \p found holds \p limit.
+            void search(int revisitsAllowed, std::size_t limit, std::vector<GraphPath> &found)
+            {
+                while (!open_.empty() && found.size() < limit && !stop_.fired())
+                {
+                    std::pop_heap(open_.begin(), open_.end(), later);
+                    const std::size_t at = open_.back().second;
+                    open_.pop_back();
+                    if (nodes_[at].vertex != goal_)
+                    {
+                        expand(at, revisitsAllowed);
+                        trim();
+                    }
+                    else
+                        found.push_back(path(at));
+                }
+            }
 
             /// Partial paths kept per path wanted. In a large cluster graph with
             /// a loose bound the partial paths shorter than the paths wanted
@@ -164,8 +201,9 @@ namespace ctopprm
                     const PathGraphEdge *edge = &graph_[e];
                     const auto visits = std::count(onPath_.begin(), onPath_.end(), next);
                     const bool revisit = visits > 0;
-                    if (visits >= 2 || (revisit && node.revisits >= revisitsAllowed) ||
-                        std::find(usedEdges_.begin(), usedEdges_.end(), edge) != usedEdges_.end())
+                    // An edge on the path has both its vertices on it.
+                    if (visits >= 2 || (revisit && node.revisits >= revisits_) ||
+                        (revisit && std::find(usedEdges_.begin(), usedEdges_.end(), edge) != usedEdges_.end()))
                         continue;
                     const Node extension{next,
                                          at,
@@ -176,7 +214,10 @@ namespace ctopprm
                     const double atLeast = extension.length + remaining(extension);
                     if (atLeast > maxLength_)
                         continue;
-                    push(extension, atLeast);
+                    if (extension.revisits > revisitsAllowed)
+                        passingTwice_.emplace_back(atLeast, extension);
+                    else
+                        push(extension, atLeast);
                 }
             }
 
@@ -184,11 +225,14 @@ namespace ctopprm
             const PathGraph &paths_;
             std::size_t goal_;
             double maxLength_;
+            int revisits_;
             PeriodicCheck stop_;
-            const std::optional<StateDistance> distance_;  ///< of the graph's space, when it has one
-            std::vector<Node> nodes_;                      ///< every partial path made, each once
-            std::vector<Entry> open_;                      ///< a heap of the partial paths not yet extended
-            std::vector<std::size_t> onPath_;              ///< expand()'s buffers
+            const std::optional<StateDistance> distance_; ///< of the graph's space, when it has one
+            std::vector<Node> nodes_;                     ///< every partial path made, each once
+            std::vector<Entry> open_;                     ///< a heap of the partial paths not yet extended
+            std::vector<std::pair<double, Node>>
+                passingTwice_;                ///< (as Entry) the first search's extensions through a vertex twice
+            std::vector<std::size_t> onPath_; ///< expand()'s buffers
             std::vector<const PathGraphEdge *> usedEdges_; ///< (the root's edge is null)
             std::size_t beam_{0};
         };
@@ -202,11 +246,11 @@ namespace ctopprm
             throw std::invalid_argument("findGraphPaths: start " + std::to_string(graph.start) + " or goal " +
                                         std::to_string(graph.goal) + " is not one of the graph's " +
                                         std::to_string(vertices) + " vertices");
-        Search search(graph, maxLength, ptc);
+        Search search(graph, maxLength, revisits == Revisits::one ? 1 : 0, ptc);
         std::vector<GraphPath> found;
-        search.run(graph.start, 0, maxPaths, found);
+        search.simplePaths(graph.start, maxPaths, found);
         if (revisits == Revisits::one)
-            search.run(graph.start, 1, maxPaths, found);
+            search.passingOneVertexTwice(maxPaths, found);
         return found;
     }
 
