@@ -399,9 +399,22 @@ namespace ctopprm
             paths.erase(paths.begin() + static_cast<std::ptrdiff_t>(kept), paths.end());
         }
 
-        /// Views of the paths \p paths points to, for an observer.
-        void observeViews(const std::vector<const ompl::geometric::PathGeometric *> &paths, StatePool &pool,
-                          const std::function<void(const std::vector<ompl::geometric::PathGeometric> &)> &observe)
+        /// What a round shows its observer: the paths after each step. Empty
+        /// when nothing observes the filtering, and then no views are made
+        /// for it (on the poles 1 % of a solve's instructions).
+        using RoundObserver = std::function<void(PathStage, const std::vector<ompl::geometric::PathGeometric> &)>;
+
+        /// Shows \p paths to \p observe, if there is one.
+        void show(const RoundObserver &observe, PathStage stage,
+                  const std::vector<ompl::geometric::PathGeometric> &paths)
+        {
+            if (observe)
+                observe(stage, paths);
+        }
+
+        /// Shows \p observe, if there is one, views of the paths \p paths points to.
+        void showViews(const RoundObserver &observe, PathStage stage,
+                       const std::vector<const ompl::geometric::PathGeometric *> &paths, StatePool &pool)
         {
             if (!observe)
                 return;
@@ -409,7 +422,7 @@ namespace ctopprm
             views.paths().reserve(paths.size());
             for (const auto *p : paths)
                 views.addView(*p);
-            observe(views.paths());
+            observe(stage, views.paths());
         }
 
         /// The first round: the steps of the second (filterPaths()) with a
@@ -424,7 +437,7 @@ namespace ctopprm
         std::optional<std::vector<ompl::geometric::PathGeometric>>
         firstRound(const std::vector<ompl::geometric::PathGeometric> &raw, double bound, double uvdResolution,
                    const ompl::base::PlannerTerminationCondition &ptc, PlannerStatistics &statistics, StatePool &pool,
-                   const std::function<void(PathStage, const std::vector<ompl::geometric::PathGeometric> &)> &observe)
+                   const RoundObserver &observe)
         {
             SharedStatePaths pulled(pool);
             pullEachSharing(raw, uvdResolution, ptc, pool, pulled);
@@ -445,8 +458,8 @@ namespace ctopprm
                 }
             if (distinct.empty())
             {
-                observe(PathStage::shortened, {});
-                observe(PathStage::pruned, {});
+                show(observe, PathStage::shortened, {});
+                show(observe, PathStage::pruned, {});
                 return std::vector<ompl::geometric::PathGeometric>{};
             }
             // A class is never pruned because the pull stopped short of its
@@ -478,13 +491,13 @@ namespace ctopprm
                     lengths[k] = pathLength(cut[cuts]);
                 cuts += isBeyond[i] ? 1 : 0;
             }
-            observeViews(shortened, pool, [&](const auto &list) { observe(PathStage::shortened, list); });
+            showViews(observe, PathStage::shortened, shortened, pool);
             std::vector<const ompl::geometric::PathGeometric *> pruned;
             const double longest = pruneBound(lengths, bound);
             for (std::size_t k = 0; k < shortened.size(); ++k)
                 if (lengths[k] <= longest)
                     pruned.push_back(shortened[k]);
-            observeViews(pruned, pool, [&](const auto &list) { observe(PathStage::pruned, list); });
+            showViews(observe, PathStage::pruned, pruned, pool);
             // Candidates that view the pruned paths, emptied before they are destroyed.
             std::vector<Candidate> candidates;
             candidates.reserve(pruned.size());
@@ -521,16 +534,16 @@ namespace ctopprm
         std::optional<std::vector<ompl::geometric::PathGeometric>>
         secondRound(const std::vector<ompl::geometric::PathGeometric> &classes, const FilterSettings &settings,
                     const ompl::base::PlannerTerminationCondition &ptc, PlannerStatistics &statistics, StatePool &pool,
-                    const std::function<void(PathStage, const std::vector<ompl::geometric::PathGeometric> &)> &observe)
+                    const RoundObserver &observe)
         {
             auto tightened = tightenEach(classes, settings.uvdResolution, ptc, pool);
             if (ptc)
                 return std::nullopt;
             dropTwins(tightened, pool);
             tightenTheLongAgain(tightened, settings.kappaS, settings.uvdResolution, ptc, pool);
-            observe(PathStage::shortened, tightened);
+            show(observe, PathStage::shortened, tightened);
             pruneLong(tightened, settings.kappaS);
-            observe(PathStage::pruned, tightened);
+            show(observe, PathStage::pruned, tightened);
             auto kept = keepDistinct(std::move(tightened), settings.uvdResolution, ptc, statistics);
             if (ptc)
                 return std::nullopt;
@@ -607,6 +620,11 @@ namespace ctopprm
             if (observer)
                 observer(stage, round, list);
         };
+        auto roundObserver = [&observer](unsigned int round) -> RoundObserver {
+            if (!observer)
+                return {};
+            return [&observer, round](PathStage stage, const auto &list) { observer(stage, round, list); };
+        };
         StatePool pool(paths.empty() ? nullptr : paths.front().getSpaceInformation());
         // The first round pulls each raw path once: the classes it keeps are
         // shortened again, and a second pull of every raw path cost a quarter
@@ -619,14 +637,13 @@ namespace ctopprm
         // windows-1s-3-1s with its own kappa_s this keeps the third class in
         // 98 runs of 100 instead of 66 (docs/benchmarks.md, "Cut corners").
         auto first = firstRound(paths, firstPruneSlack * settings.kappaS, settings.uvdResolution, ptc, statistics, pool,
-                                [&](PathStage stage, const auto &list) { observe(stage, 1, list); });
+                                roundObserver(1));
         if (!first)
             return {};
         auto distinct = std::move(*first);
         observe(PathStage::distinct, 1, distinct);
         if (!ptc)
-            if (auto second = secondRound(distinct, settings, ptc, statistics, pool,
-                                          [&](PathStage stage, const auto &list) { observe(stage, 2, list); }))
+            if (auto second = secondRound(distinct, settings, ptc, statistics, pool, roundObserver(2)))
             {
                 observe(PathStage::distinct, 2, *second);
                 return std::move(*second);
