@@ -19,7 +19,8 @@ target_link_libraries(ctopprm_ompl_benchmark PRIVATE ctopprm_scene CLI11::CLI11)
 
 add_executable(ctopprm_stage_benchmarks StageBenchmarks.cpp)
 target_include_directories(ctopprm_stage_benchmarks PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_compile_definitions(ctopprm_stage_benchmarks PRIVATE CTOPPRM_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
+target_compile_definitions(ctopprm_stage_benchmarks PRIVATE CTOPPRM_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
+  CTOPPRM_WORLDS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/worlds")
 target_link_libraries(ctopprm_stage_benchmarks PRIVATE ctopprm_scene Boost::graph benchmark::benchmark)
 
 add_executable(ctopprm_soak Soak.cpp)

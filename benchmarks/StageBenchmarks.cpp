@@ -1,5 +1,6 @@
-// Where the time goes: each stage of CTopPRM on windows 1-3-1 and the
-// building, and a single state and motion check of each validator.
+// Where the time goes: each stage of CTopPRM on windows 1-3-1, the
+// building and a world of pillars outside the paper (benchmarks/worlds),
+// and a single state and motion check of each validator.
 
 #include "clustering/CentroidSelection.h"
 #include "clustering/ClusterGraph.h"
@@ -26,6 +27,7 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <string>
 
 using namespace ctopprm;
 
@@ -53,8 +55,8 @@ namespace
         ompl::base::State *goal;
         std::vector<std::unique_ptr<Roadmap>> seeded; ///< roadmaps()
 
-        explicit Stages(const std::string &name)
-            : scene(scene::loadScene(std::string(CTOPPRM_SCENES_DIR) + "/" + name + ".yaml"))
+        explicit Stages(const std::string &file)
+            : scene(scene::loadScene(file))
             , space(scene::makeSceneSpace(scene, scene::MotionCheck::SweptSphere))
             , settings(querySettings(scene))
             , resolution(scene.resolution)
@@ -128,18 +130,28 @@ namespace
         }
     };
 
-    Stages &stages(const std::string &name)
+    Stages &stages(const std::string &file)
     {
         static std::map<std::string, std::unique_ptr<Stages>> cache;
-        auto &entry = cache[name];
+        auto &entry = cache[file];
         if (!entry)
-            entry = std::make_unique<Stages>(name);
+            entry = std::make_unique<Stages>(file);
         return *entry;
     }
 
-    const char *sceneName(const benchmark::State &state)
+    /// The scene of a benchmark's first argument: two of the paper's, and
+    /// a world outside it whose checks meet cylinders' tops and bottoms.
+    std::string sceneFile(const benchmark::State &state)
     {
-        return state.range(0) == 0 ? "windows-1-3-1" : "building";
+        switch (state.range(0))
+        {
+        case 0:
+            return std::string(CTOPPRM_SCENES_DIR) + "/windows-1-3-1.yaml";
+        case 1:
+            return std::string(CTOPPRM_SCENES_DIR) + "/building.yaml";
+        default:
+            return std::string(CTOPPRM_WORLDS_DIR) + "/pillars.yaml";
+        }
     }
 
     /// Reports the state, motion and hull checks per iteration made since \p before.
@@ -156,7 +168,7 @@ namespace
 
     void Roadmap_(benchmark::State &state)
     {
-        auto &s = stages(sceneName(state));
+        auto &s = stages(sceneFile(state));
         unsigned int seed = 1;
         const CheckCounts before = threadCheckCounts();
         for (auto _ : state)
@@ -168,7 +180,7 @@ namespace
     /// roadmap indexed, then each one's k nearest, as the roadmap's join asks.
     void Neighbours(benchmark::State &state)
     {
-        auto &s = stages(sceneName(state));
+        auto &s = stages(sceneFile(state));
         const auto &roadmaps = s.roadmaps();
         std::vector<Vertex> near;
         std::size_t next = 0;
@@ -187,7 +199,7 @@ namespace
 
     void Clustering_(benchmark::State &state)
     {
-        auto &s = stages(sceneName(state));
+        auto &s = stages(sceneFile(state));
         const CheckCounts before = threadCheckCounts();
         for (auto _ : state)
         {
@@ -199,7 +211,7 @@ namespace
 
     void UVDCheck(benchmark::State &state)
     {
-        auto &s = stages(sceneName(state));
+        auto &s = stages(sceneFile(state));
         if (s.distinct.size() < 2)
         {
             state.SkipWithError("fewer than two distinct paths");
@@ -219,7 +231,7 @@ namespace
 
     void PathSearch_(benchmark::State &state)
     {
-        auto &s = stages(sceneName(state));
+        auto &s = stages(sceneFile(state));
         const CheckCounts before = threadCheckCounts();
         for (auto _ : state)
             benchmark::DoNotOptimize(s.search());
@@ -228,7 +240,7 @@ namespace
 
     void Filtering(benchmark::State &state)
     {
-        auto &s = stages(sceneName(state));
+        auto &s = stages(sceneFile(state));
         const CheckCounts before = threadCheckCounts();
         for (auto _ : state)
             benchmark::DoNotOptimize(filterPaths(s.raw.paths(), s.filterSettings(), never, s.statistics));
@@ -238,7 +250,7 @@ namespace
 
     void StateCheck(benchmark::State &state)
     {
-        auto &s = stages(sceneName(state));
+        auto &s = stages(sceneFile(state));
         std::vector<const ompl::base::State *> states;
         for (const auto &roadmap : s.roadmaps())
             for (Vertex v = 0; v < roadmap->vertexCount(); ++v)
@@ -250,7 +262,7 @@ namespace
 
     void MotionCheck(benchmark::State &state)
     {
-        auto &s = stages(sceneName(state));
+        auto &s = stages(sceneFile(state));
         const auto validator = state.range(1) == 0 ? scene::MotionCheck::SweptSphere : scene::MotionCheck::Discrete;
         const auto space = scene::makeSceneSpace(s.scene, validator);
         // The roadmaps' own edges: typical lengths, all free, so each is checked in full.
@@ -271,7 +283,7 @@ namespace
     /// edges that meet: the kind of fan the pull puts to it, certified or not.
     void HullCheck(benchmark::State &state)
     {
-        auto &s = stages(sceneName(state));
+        auto &s = stages(sceneFile(state));
         const auto space = scene::makeSceneSpace(s.scene, scene::MotionCheck::SweptSphere);
         const auto *hulls = hullValidatorOf(*space.si);
         if (hulls == nullptr)
@@ -304,15 +316,15 @@ namespace
     }
 } // namespace
 
-BENCHMARK(Roadmap_)->Name("Roadmap")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
-BENCHMARK(Neighbours)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
-BENCHMARK(Clustering_)->Name("Clustering")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
-BENCHMARK(UVDCheck)->ArgsProduct({{0, 1}, {0, 1}})->Unit(benchmark::kMicrosecond);
-BENCHMARK(PathSearch_)->Name("PathSearch")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
-BENCHMARK(Filtering)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
-BENCHMARK(StateCheck)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
-BENCHMARK(MotionCheck)->ArgsProduct({{0, 1}, {0, 1}})->Unit(benchmark::kMicrosecond);
-BENCHMARK(HullCheck)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(Roadmap_)->Name("Roadmap")->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+BENCHMARK(Neighbours)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+BENCHMARK(Clustering_)->Name("Clustering")->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+BENCHMARK(UVDCheck)->ArgsProduct({{0, 1, 2}, {0, 1}})->Unit(benchmark::kMicrosecond);
+BENCHMARK(PathSearch_)->Name("PathSearch")->DenseRange(0, 2)->Unit(benchmark::kMicrosecond);
+BENCHMARK(Filtering)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+BENCHMARK(StateCheck)->DenseRange(0, 2)->Unit(benchmark::kMicrosecond);
+BENCHMARK(MotionCheck)->ArgsProduct({{0, 1, 2}, {0, 1}})->Unit(benchmark::kMicrosecond);
+BENCHMARK(HullCheck)->DenseRange(0, 2)->Unit(benchmark::kMicrosecond);
 
 int main(int argc, char **argv)
 {

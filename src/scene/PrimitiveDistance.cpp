@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace ctopprm::scene
 {
@@ -158,50 +159,83 @@ namespace ctopprm::scene
         return boxFrameDistance(q0, d, h) > radius;
     }
 
+    namespace
+    {
+        /// segmentDistance() of a cylinder; with \p radius, a value on the
+        /// same side of it as the distance (> radius exactly when the
+        /// distance is), found by a search that stops once the side is known.
+        double cylinderDistance(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Cylinder &cylinder,
+                                std::optional<double> radius)
+        {
+            auto at = [&](double t) {
+                const Eigen::Vector3d p = a + t * (b - a);
+                const double radial = std::max(0.0, (p.head<2>() - cylinder.center).norm() - cylinder.radius);
+                const double axial = std::max({0.0, cylinder.zMin - p.z(), p.z() - cylinder.zMax});
+                // Beside the side (every planar robot's case) the distance is
+                // the radial one, as hypot gives it, without the library's call.
+                return axial == 0.0 ? radial : std::hypot(radial, axial);
+            };
+            const bool withinHeight =
+                std::min(a.z(), b.z()) >= cylinder.zMin && std::max(a.z(), b.z()) <= cylinder.zMax;
+            if (withinHeight)
+            {
+                // Only the distance to the axis matters: closest approach in the plane.
+                const Eigen::Vector3d axisPoint(cylinder.center.x(), cylinder.center.y(), 0.0);
+                Eigen::Vector3d flatA = a, flatB = b;
+                flatA.z() = flatB.z() = 0.0;
+                return at(closestParameter(flatA, flatB, axisPoint));
+            }
+            // A point above or below: every step of the search would ask it again.
+            if (a == b)
+                return at(0.0);
+            const double ends = std::min(at(0.0), at(1.0));
+            if (radius && ends <= *radius)
+                return ends;
+            // The distance to a convex solid is convex along a segment, and
+            // it changes no faster than the point moves, |b - a| a unit of t:
+            // no distance on [lo, hi] is below the least found minus that
+            // times hi - lo. Once that bound clears the radius by far more
+            // than the evaluations' rounding, every later value does too (a
+            // robot's motion near a pole's top: a few steps, not sixty).
+            const double slope = (b - a).norm();
+            const double margin = radius ? 1e-9 * (1.0 + a.cwiseAbs().maxCoeff() + b.cwiseAbs().maxCoeff() +
+                                                   cylinder.center.cwiseAbs().maxCoeff() + std::abs(cylinder.zMin) +
+                                                   std::abs(cylinder.zMax) + cylinder.radius + std::abs(*radius))
+                                         : 0.0;
+            constexpr double ratio = 0.6180339887498949;
+            double lo = 0.0, hi = 1.0;
+            double x1 = hi - ratio * (hi - lo), x2 = lo + ratio * (hi - lo);
+            double f1 = at(x1), f2 = at(x2);
+            while (hi - lo > 1e-12)
+            {
+                // The least of f1 and f2 never grows from step to step.
+                const double least = std::min(f1, f2);
+                if (radius && (least <= *radius || least - slope * (hi - lo) > *radius + margin))
+                    return least;
+                if (f1 <= f2)
+                {
+                    hi = x2;
+                    x2 = x1;
+                    f2 = f1;
+                    x1 = hi - ratio * (hi - lo);
+                    f1 = at(x1);
+                }
+                else
+                {
+                    lo = x1;
+                    x1 = x2;
+                    f1 = f2;
+                    x2 = lo + ratio * (hi - lo);
+                    f2 = at(x2);
+                }
+            }
+            return std::min({f1, f2, ends});
+        }
+    } // namespace
+
     double segmentDistance(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Cylinder &cylinder)
     {
-        auto at = [&](double t) {
-            const Eigen::Vector3d p = a + t * (b - a);
-            const double radial = std::max(0.0, (p.head<2>() - cylinder.center).norm() - cylinder.radius);
-            const double axial = std::max({0.0, cylinder.zMin - p.z(), p.z() - cylinder.zMax});
-            // Beside the side (every planar robot's case) the distance is
-            // the radial one, as hypot gives it, without the library's call.
-            return axial == 0.0 ? radial : std::hypot(radial, axial);
-        };
-        const bool withinHeight = std::min(a.z(), b.z()) >= cylinder.zMin && std::max(a.z(), b.z()) <= cylinder.zMax;
-        if (withinHeight)
-        {
-            // Only the distance to the axis matters: closest approach in the plane.
-            const Eigen::Vector3d axisPoint(cylinder.center.x(), cylinder.center.y(), 0.0);
-            Eigen::Vector3d flatA = a, flatB = b;
-            flatA.z() = flatB.z() = 0.0;
-            return at(closestParameter(flatA, flatB, axisPoint));
-        }
-        // The distance to a convex solid is convex along a segment.
-        constexpr double ratio = 0.6180339887498949;
-        double lo = 0.0, hi = 1.0;
-        double x1 = hi - ratio * (hi - lo), x2 = lo + ratio * (hi - lo);
-        double f1 = at(x1), f2 = at(x2);
-        while (hi - lo > 1e-12)
-        {
-            if (f1 <= f2)
-            {
-                hi = x2;
-                x2 = x1;
-                f2 = f1;
-                x1 = hi - ratio * (hi - lo);
-                f1 = at(x1);
-            }
-            else
-            {
-                lo = x1;
-                x1 = x2;
-                f1 = f2;
-                x2 = lo + ratio * (hi - lo);
-                f2 = at(x2);
-            }
-        }
-        return std::min({f1, f2, at(0.0), at(1.0)});
+        return cylinderDistance(a, b, cylinder, std::nullopt);
     }
 
     double segmentDistance(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Sphere &sphere)
@@ -212,7 +246,7 @@ namespace ctopprm::scene
 
     bool segmentFarther(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Cylinder &cylinder, double radius)
     {
-        return segmentDistance(a, b, cylinder) > radius;
+        return cylinderDistance(a, b, cylinder, radius) > radius;
     }
 
     bool segmentFarther(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Sphere &sphere, double radius)

@@ -17,9 +17,9 @@ namespace ctopprm::scene
     double segmentDistance(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Box &box);
 
     /// Distance from segment a-b to a solid vertical cylinder: in closed form
-    /// when the segment stays within the cylinder's height (a planar robot),
-    /// otherwise by golden-section search of the convex distance along the
-    /// segment, to 1e-12 of its length.
+    /// when the segment stays within the cylinder's height (a planar robot)
+    /// or is a point, otherwise by golden-section search of the convex
+    /// distance along the segment, to 1e-12 of its length.
     double segmentDistance(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Cylinder &cylinder);
 
     /// Distance from segment a-b to a solid sphere.
@@ -32,7 +32,8 @@ namespace ctopprm::scene
     /// box's cross (nearer); the distance is asked only of one that passes
     /// an edge or a corner (a fifth of the building's box tests).
     bool segmentFarther(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Box &box, double radius);
-    /// segmentDistance(a, b, cylinder) > radius.
+    /// segmentDistance(a, b, cylinder) > radius, the same answer; the search
+    /// beyond the cylinder's height stops as soon as it is known.
     bool segmentFarther(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Cylinder &cylinder, double radius);
     /// segmentDistance(a, b, sphere) > radius.
     bool segmentFarther(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Sphere &sphere, double radius);

@@ -68,6 +68,40 @@ TEST(PrimitiveDistance, SegmentToVerticalCylinderBesideAndAboveIt)
     EXPECT_NEAR(segmentDistance(V(2, 0, 4), V(2, 0, 6), pole), std::hypot(1.5, 2.0), 1e-9);
 }
 
+TEST(PrimitiveDistance, ACylindersFartherAnswersAsItsDistanceDoesBeyondItsHeight)
+{
+    // Segments and points above, below and across the ends of two poles, a
+    // fifth with the radius a rounding's width from the distance: the
+    // search that stops once the answer is known answers as the whole one.
+    std::mt19937 rng(23);
+    std::uniform_real_distribution<double> coordinate(-3.0, 3.0);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    const Cylinder poles[] = {{{0.2, -0.1}, 0.5, -0.5, 0.5}, {{1.0, 1.0}, 0.05, 0.0, 2.5}};
+    int farther = 0;
+    int nearer = 0;
+    for (const auto &pole : poles)
+        for (int trial = 0; trial < 20000; ++trial)
+        {
+            const V a(coordinate(rng), coordinate(rng), coordinate(rng));
+            V b(coordinate(rng), coordinate(rng), coordinate(rng));
+            if (trial % 5 == 2)
+                b = a;
+            double r = 0.3 * unit(rng);
+            if (trial % 5 == 3)
+                r = segmentDistance(a, b, pole) * (1.0 + (unit(rng) - 0.5) * 1e-15);
+            const bool expected = segmentDistance(a, b, pole) > r;
+            ASSERT_EQ(segmentFarther(a, b, pole, r), expected) << "trial " << trial;
+            (expected ? farther : nearer) += 1;
+        }
+    EXPECT_GT(farther, 10000);
+    EXPECT_GT(nearer, 5000);
+    // A point over the top is as far as its distance to the rim.
+    const Cylinder pole{{0, 0}, 0.5, 0, 2};
+    EXPECT_DOUBLE_EQ(segmentDistance(V(1.5, 0, 3), V(1.5, 0, 3), pole), std::hypot(1.0, 1.0));
+    EXPECT_FALSE(segmentFarther(V(-3, 0, 2.2), V(3, 0, 2.2), pole, 0.3));
+    EXPECT_TRUE(segmentFarther(V(-3, 0, 2.4), V(3, 0, 2.4), pole, 0.3));
+}
+
 TEST(PrimitiveDistance, SegmentToSphere)
 {
     const Sphere ball{{0, 0, 0}, 1};
