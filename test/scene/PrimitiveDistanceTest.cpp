@@ -7,9 +7,47 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <utility>
 
 using namespace ctopprm::scene;
 using V = Eigen::Vector3d;
+
+namespace
+{
+    /// 20,000 random segments near each of \p shapes (a fifth along an
+    /// axis, a fifth points, a fifth with the radius a rounding's width from
+    /// the distance, the others at 0.3): segmentFarther answers exactly as
+    /// the distance does. Returns how many answers were farther and nearer.
+    template <typename Shape, std::size_t N>
+    std::pair<int, int> fartherAnswersAsTheDistance(const Shape (&shapes)[N], std::mt19937 &rng)
+    {
+        std::uniform_real_distribution<double> coordinate(-3.0, 3.0);
+        std::uniform_real_distribution<double> unit(0.0, 1.0);
+        int farther = 0;
+        int nearer = 0;
+        int wrong = 0;
+        for (const auto &shape : shapes)
+            for (int trial = 0; trial < 20000; ++trial)
+            {
+                V a(coordinate(rng), coordinate(rng), coordinate(rng));
+                V b(coordinate(rng), coordinate(rng), coordinate(rng));
+                if (trial % 5 == 1)
+                    b[trial % 3] = a[trial % 3];
+                if (trial % 5 == 2)
+                    b = a;
+                double r = 0.3;
+                if (trial % 5 == 3)
+                    r = segmentDistance(a, b, shape) * (1.0 + (unit(rng) - 0.5) * 1e-15);
+                const bool expected = segmentDistance(a, b, shape) > r;
+                if (segmentFarther(a, b, shape, r) != expected && wrong++ == 0)
+                    ADD_FAILURE() << "the first wrong answer: trial " << trial << ", (" << a.transpose() << ") -> ("
+                                  << b.transpose() << "), radius " << r;
+                (expected ? farther : nearer) += 1;
+            }
+        EXPECT_EQ(wrong, 0);
+        return {farther, nearer};
+    }
+} // namespace
 
 TEST(PrimitiveDistance, SegmentToAxisAlignedBoxAtItsClosestApproach)
 {
@@ -74,25 +112,8 @@ TEST(PrimitiveDistance, ACylindersFartherAnswersAsItsDistanceDoesBeyondItsHeight
     // fifth with the radius a rounding's width from the distance: the
     // search that stops once the answer is known answers as the whole one.
     std::mt19937 rng(23);
-    std::uniform_real_distribution<double> coordinate(-3.0, 3.0);
-    std::uniform_real_distribution<double> unit(0.0, 1.0);
     const Cylinder poles[] = {{{0.2, -0.1}, 0.5, -0.5, 0.5}, {{1.0, 1.0}, 0.05, 0.0, 2.5}};
-    int farther = 0;
-    int nearer = 0;
-    for (const auto &pole : poles)
-        for (int trial = 0; trial < 20000; ++trial)
-        {
-            const V a(coordinate(rng), coordinate(rng), coordinate(rng));
-            V b(coordinate(rng), coordinate(rng), coordinate(rng));
-            if (trial % 5 == 2)
-                b = a;
-            double r = 0.3 * unit(rng);
-            if (trial % 5 == 3)
-                r = segmentDistance(a, b, pole) * (1.0 + (unit(rng) - 0.5) * 1e-15);
-            const bool expected = segmentDistance(a, b, pole) > r;
-            ASSERT_EQ(segmentFarther(a, b, pole, r), expected) << "trial " << trial;
-            (expected ? farther : nearer) += 1;
-        }
+    const auto [farther, nearer] = fartherAnswersAsTheDistance(poles, rng);
     EXPECT_GT(farther, 10000);
     EXPECT_GT(nearer, 5000);
     // A point over the top is as far as its distance to the rim.
@@ -126,32 +147,12 @@ TEST(PrimitiveDistance, SegmentFartherAnswersAsTheDistanceDoes)
     // component), and ends that are not finite: farther exactly when the
     // distance exceeds the radius.
     std::mt19937 rng(17);
-    std::uniform_real_distribution<double> coordinate(-3.0, 3.0);
-    std::uniform_real_distribution<double> unit(0.0, 1.0);
     const double radius = 0.3;
     const Box boxes[] = {
         {{0.5, -0.2, 0.1}, {2.0, 1.0, 0.5}},
         {{0.5, -0.2, 0.1}, {2.0, 1.0, 0.5}, Eigen::AngleAxisd(0.9, V(1, -2, 0.5).normalized()).toRotationMatrix()},
         {{0.0, 0.3, 0.0}, {2.0, 1e-12, 1.0}}}; // a sheet thinner than the test's margin
-    int farther = 0;
-    int nearer = 0;
-    for (const auto &box : boxes)
-        for (int trial = 0; trial < 20000; ++trial)
-        {
-            V a(coordinate(rng), coordinate(rng), coordinate(rng));
-            V b(coordinate(rng), coordinate(rng), coordinate(rng));
-            if (trial % 5 == 1)
-                b[trial % 3] = a[trial % 3];
-            if (trial % 5 == 2)
-                b = a;
-            double r = radius;
-            // Put the radius a rounding's width from the distance itself.
-            if (trial % 5 == 3)
-                r = segmentDistance(a, b, box) * (1.0 + (unit(rng) - 0.5) * 1e-15);
-            const bool expected = segmentDistance(a, b, box) > r;
-            ASSERT_EQ(segmentFarther(a, b, box, r), expected) << "trial " << trial;
-            (expected ? farther : nearer) += 1;
-        }
+    const auto [farther, nearer] = fartherAnswersAsTheDistance(boxes, rng);
     EXPECT_GT(farther, 10000);
     EXPECT_GT(nearer, 10000);
     const double nan = std::numeric_limits<double>::quiet_NaN();
