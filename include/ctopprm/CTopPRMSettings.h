@@ -43,8 +43,9 @@ namespace ctopprm
         /// roadmap's shortest path (unitless).
         double kappaP{1.8};
         /// The path search stops after this many raw paths. Each is shortened
-        /// before it is filtered, so this bounds the filtering time (about 5 ms a
-        /// path in the building, measured in docs/benchmarks.md).
+        /// before it is filtered, so this bounds the filtering time (about 5 us
+        /// a path on the poles, which fill it); fewer raw paths, fewer classes
+        /// (docs/benchmarks.md, "Why the last two targets are out of reach").
         unsigned int maxRawPaths{500};
         /// 0: the search returns the simple paths of the cluster graph, as the
         /// paper. 1: then also the paths that pass one cluster twice, up to
