@@ -616,15 +616,13 @@ namespace ctopprm
                                                             PlannerStatistics &statistics,
                                                             const PathsObserver &observer)
     {
-        auto observe = [&observer](PathStage stage, unsigned int round, const auto &list) {
-            if (observer)
-                observer(stage, round, list);
-        };
         auto roundObserver = [&observer](unsigned int round) -> RoundObserver {
             if (!observer)
                 return {};
             return [&observer, round](PathStage stage, const auto &list) { observer(stage, round, list); };
         };
+        const RoundObserver observeFirst = roundObserver(1);
+        const RoundObserver observeSecond = roundObserver(2);
         StatePool pool(paths.empty() ? nullptr : paths.front().getSpaceInformation());
         // The first round pulls each raw path once: the classes it keeps are
         // shortened again, and a second pull of every raw path cost a quarter
@@ -637,15 +635,15 @@ namespace ctopprm
         // windows-1s-3-1s with its own kappa_s this keeps the third class in
         // 98 runs of 100 instead of 66 (docs/benchmarks.md, "Cut corners").
         auto first = firstRound(paths, firstPruneSlack * settings.kappaS, settings.uvdResolution, ptc, statistics, pool,
-                                roundObserver(1));
+                                observeFirst);
         if (!first)
             return {};
         auto distinct = std::move(*first);
-        observe(PathStage::distinct, 1, distinct);
+        show(observeFirst, PathStage::distinct, distinct);
         if (!ptc)
-            if (auto second = secondRound(distinct, settings, ptc, statistics, pool, roundObserver(2)))
+            if (auto second = secondRound(distinct, settings, ptc, statistics, pool, observeSecond))
             {
-                observe(PathStage::distinct, 2, *second);
+                show(observeSecond, PathStage::distinct, *second);
                 return std::move(*second);
             }
         // Stopped early, the first round's classes: they were pruned with
